@@ -78,6 +78,13 @@ std::string_view ProximityBackend::linkName(ActorId id, std::uint32_t link) cons
 
 std::size_t ProximityBackend::linkCount(ActorId id) const { return actor(id).link_names.size(); }
 
+double ProximityBackend::linkSlack(ActorId id, std::uint32_t link) const {
+  linkName(id, link);  // validates
+  return 0.0;
+}
+
+std::size_t ProximityBackend::primitiveCount(ActorId id) const { return linkCount(id); }
+
 std::span<const Capsule> ProximityBackend::capsules(ActorId id) const { return actor(id).capsules; }
 
 std::span<const double> ProximityBackend::surfaceRadii(ActorId id) const {

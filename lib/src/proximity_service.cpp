@@ -149,6 +149,8 @@ ProximityService ProximityService::clone() const { return ProximityService(*this
 
 std::string_view ProximityService::backendName() const { return backend_->name(); }
 
+Accuracy ProximityService::backendAccuracy() const { return backend_->accuracy(); }
+
 void ProximityService::newLayout() { layout_ = nextLayoutTag(); }
 
 bool ProximityService::sameLayout(const ProximityService& other) const {

@@ -1,25 +1,25 @@
 // One backend test suite, instantiated for every backend of the registry (analytic, fcl,
 // fcl_broadphase, bullet, bullet_2380, bullet_1886): peer cases with published answers,
-// random human/robot scenes cross-checked against the analytic backend, overlapping,
-// touching and zero-length capsules, disabled links, removed and re-registered actors, empty
-// actors, unknown names.
+// random human/robot scenes cross-checked against a brute-force reference over the core's
+// kernel, overlapping, touching and zero-length capsules, disabled links, removed and
+// re-registered actors, empty actors, unknown names.
 //
-// Exact backends (analytic, fcl*) must give the analytic distance to 1e-12 of the scene scale.
-// FCL's capsule routine has absolute tolerances, so the degenerate classes where it is less
-// accurate are characterised separately (fcl_characterization_test.cpp); the cases here avoid
-// them. Sphere-set backends (bullet*) must be conservative: never above the capsule distance
+// Each backend is held to its own accuracy contract (ProximityBackend::accuracy(), the
+// registry's table in hriprox/backends.hpp): exact backends (analytic, fcl*) within their
+// tolerance of the reference; conservative ones (bullet*) never above the capsule distance
 // when the capsules are apart, an overlap wherever the capsules overlap (the sphere-pair
 // depth can be shallower than the capsules'), and below the capsule distance by at most the
-// two links' covering excess.
+// two links' slack. FCL's degenerate classes are characterised separately
+// (fcl_characterization_test.cpp).
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 #include <random>
 #include <string>
 
 #include "backends/backend_cases.hpp"
 #include "hriprox/backends.hpp"
-#include "hriprox/bullet/bullet_backend.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/pair_accumulator.hpp"
 #include "hriprox/signed_distance.hpp"
@@ -52,6 +52,7 @@ class BruteForceReference final : public ProximityBackend {
   std::unique_ptr<ProximityBackend> clone() const override {
     return std::make_unique<BruteForceReference>(*this);
   }
+  Accuracy accuracy() const override { return Accuracy::exact(1e-15); }
 
  protected:
   void computeDistance(ActorId a, ActorId b, const DistanceRequest& request, DistanceResult& result) override {
@@ -84,14 +85,14 @@ class BackendSuite : public ::testing::TestWithParam<std::string> {
   void SetUp() override {
     backend_ = makeBackend(GetParam());
     reference_ = std::make_unique<BruteForceReference>();
+    accuracy_ = backend_->accuracy();
   }
-  bool exact() const { return GetParam().rfind("bullet", 0) != 0; }
+  bool exact() const { return accuracy_.isExact(); }
+  // The contract's tolerance at a scene scale, plus the reference's own error (the core's
+  // kernel: within 5e-16 of the scale against the exact rational reference).
+  double tolerance(double scale) const { return accuracy_.tolerance(scale) + 1e-15 * scale; }
 
-  // The covering excess of a link: 0 for capsule backends.
-  static double excess(const ProximityBackend& b, ActorId id, std::uint32_t link) {
-    if (const auto* bullet = dynamic_cast<const BulletBackend*>(&b)) return bullet->coveringExcess(id, link);
-    return 0.0;
-  }
+  static double slack(const ProximityBackend& b, ActorId id, std::uint32_t link) { return b.linkSlack(id, link); }
 
   // Registers the same two actors in both backends.
   void addHumanRobot(ActorId& h, ActorId& r) {
@@ -116,7 +117,7 @@ class BackendSuite : public ::testing::TestWithParam<std::string> {
     reference_->distance(h, r, {QueryType::PerPair}, all);
     ASSERT_EQ(got.found, ref.found) << what;
     if (!ref.found) return;
-    const double tol = 1e-12 * scale;
+    const double tol = tolerance(scale);
     const PairDistance& g = got.minimum;
     const PairDistance& e = ref.minimum;
     EXPECT_NEAR(std::abs(g.distance), (g.point_b - g.point_a).norm(), tol) << what;
@@ -138,7 +139,7 @@ class BackendSuite : public ::testing::TestWithParam<std::string> {
     } else {
       double lower = std::numeric_limits<double>::infinity();
       for (const PairDistance& p : all.pairs)
-        lower = std::min(lower, p.distance - excess(*backend_, h, p.a.link) - excess(*backend_, r, p.b.link));
+        lower = std::min(lower, p.distance - slack(*backend_, h, p.a.link) - slack(*backend_, r, p.b.link));
       // Separations are never overestimated, and an overlap is always reported as one (its
       // depth is the deepest sphere pair's, which may be shallower than the capsules').
       EXPECT_LE(g.distance, std::max(e.distance, 0.0) + tol) << what << ": sphere set must be conservative";
@@ -148,6 +149,7 @@ class BackendSuite : public ::testing::TestWithParam<std::string> {
 
   std::unique_ptr<ProximityBackend> backend_;
   std::unique_ptr<ProximityBackend> reference_;
+  Accuracy accuracy_;
 };
 
 TEST_P(BackendSuite, NameIsTheRegistryName) { EXPECT_EQ(backend_->name(), GetParam()); }
@@ -167,7 +169,8 @@ TEST_P(BackendSuite, PeerCases) {
       const std::string what = c.id + (swapped ? " (swapped)" : "");
       ASSERT_TRUE(res.found) << what;
       const double scale = testing::caseScale(c.a, c.b);
-      const double tol = 1e-12 * scale;
+      // The published values carry 12 to 15 significant digits.
+      const double tol = tolerance(scale) + 1e-12 * scale;
       const PairDistance& p = res.minimum;
       EXPECT_EQ(res.pair_tests > 0, true) << what;
       EXPECT_TRUE(std::isfinite(p.distance) && p.point_a.allFinite() && p.point_b.allFinite()) << what;
@@ -182,7 +185,7 @@ TEST_P(BackendSuite, PeerCases) {
           EXPECT_LE((p.point_b - wb).norm(), 1e-9 * scale) << what;
         }
       } else {
-        const double bound = excess(*b, x, 0) + excess(*b, y, 0);
+        const double bound = slack(*b, x, 0) + slack(*b, y, 0);
         EXPECT_LE(p.distance, std::max(c.distance, 0.0) + tol) << what;
         EXPECT_GE(p.distance, c.distance - bound - tol) << what;
         if (bound == 0.0 && c.unique_witnesses) {  // two spheres: the covering is exact
@@ -212,7 +215,7 @@ TEST_P(BackendSuite, PerPairAndPerLinkQueries) {
   for (int frame = 0; frame < 20; ++frame) {
     const HumanRobotFrame f = testing::randomHumanRobotFrame(rng);
     update(h, r, f);
-    const double tol = 1e-12 * frameScale(f);
+    const double tol = tolerance(frameScale(f));
     for (const double max_d : {std::numeric_limits<double>::infinity(), 0.4}) {
       DistanceResult got, ref;
       backend_->distance(h, r, {QueryType::PerPair, max_d}, got);
@@ -234,7 +237,7 @@ TEST_P(BackendSuite, PerPairAndPerLinkQueries) {
           EXPECT_NEAR(it->distance, e.distance, tol);
         } else {
           EXPECT_LE(it->distance, std::max(e.distance, 0.0) + tol);
-          EXPECT_GE(it->distance, e.distance - excess(*backend_, h, e.a.link) - excess(*backend_, r, e.b.link) - tol);
+          EXPECT_GE(it->distance, e.distance - slack(*backend_, h, e.a.link) - slack(*backend_, r, e.b.link) - tol);
         }
       }
     }
@@ -437,19 +440,42 @@ TEST_P(BackendSuite, CountsPairTests) {
   if (GetParam() == "fcl_broadphase") {
     EXPECT_LE(res.pair_tests, 144u);
   }
-  // Every sphere pair is a candidate when every pair is asked for.
+  // Every primitive pair is a candidate when every pair is asked for.
+  const std::size_t all = backend_->primitiveCount(h) * backend_->primitiveCount(r);
   backend_->distance(h, r, {QueryType::PerPair}, res);
-  if (GetParam() == "bullet_2380") {
-    EXPECT_EQ(res.pair_tests, 2380u);
-  }
-  if (GetParam() == "bullet_1886") {
-    EXPECT_EQ(res.pair_tests, 1886u);
-  }
-  if (GetParam() == "bullet") {
-    EXPECT_EQ(res.pair_tests, 18u * 8u * 16u);
-  }
-  if (GetParam().rfind("fcl", 0) == 0) {
-    EXPECT_EQ(res.pair_tests, 144u);
+  EXPECT_EQ(res.pair_tests, all);
+  const std::size_t expected = GetParam() == "bullet_2380" ? 2380u
+                               : GetParam() == "bullet_1886" ? 1886u
+                               : GetParam() == "bullet"      ? 18u * 8u * 16u
+                                                             : 144u;
+  EXPECT_EQ(all, expected);
+  EXPECT_THROW(backend_->primitiveCount(77), InputError);
+  EXPECT_THROW(backend_->linkSlack(h, 18), InputError);
+}
+
+// The registry's documented table (hriprox/backends.hpp) is each backend's contract.
+TEST_P(BackendSuite, AccuracyIsTheRegistryTable) {
+  const std::map<std::string, Accuracy> table{
+      {"analytic", Accuracy::exact(1e-14)},           {"fcl", Accuracy::exact(1e-12, 2e-8)},
+      {"fcl_broadphase", Accuracy::exact(1e-12, 2e-8)}, {"bullet", Accuracy::conservative(1e-12)},
+      {"bullet_2380", Accuracy::conservative(1e-12)},   {"bullet_1886", Accuracy::conservative(1e-12)}};
+  ASSERT_TRUE(table.contains(GetParam())) << "a backend missing from the table";
+  const Accuracy& expected = table.at(GetParam());
+  const bool sphere_set = !expected.isExact();
+  EXPECT_EQ(accuracy_.kind, expected.kind);
+  EXPECT_EQ(accuracy_.relative, expected.relative);
+  EXPECT_EQ(accuracy_.absolute, expected.absolute);
+  ActorId h = 0, r = 0;
+  addHumanRobot(h, r);
+  std::mt19937_64 rng(16);
+  update(h, r, testing::randomHumanRobotFrame(rng));
+  for (std::uint32_t l = 0; l < 8; ++l) {
+    const double s = backend_->linkSlack(r, l);
+    if (sphere_set) {
+      EXPECT_GT(s, 0.0);  // every robot link has a core length > 0: its spheres reach out
+    } else {
+      EXPECT_EQ(s, 0.0);
+    }
   }
 }
 

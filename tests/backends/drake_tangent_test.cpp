@@ -20,7 +20,6 @@
 #include <vector>
 
 #include "hriprox/backends.hpp"
-#include "hriprox/bullet/bullet_backend.hpp"
 #include "hriprox/signed_distance.hpp"
 
 namespace hriprox {
@@ -113,16 +112,14 @@ TEST(DrakeTangentCases, KernelIsExact) {
   std::printf("kernel: worst |d - (+-2 mm)| / scene scale over 32 tangent cases: %.2e\n", worst);
 }
 
-double backendDistance(ProximityBackend& backend, const Capsule& a, const Capsule& b, double& excess) {
+double backendDistance(ProximityBackend& backend, const Capsule& a, const Capsule& b, double& slack) {
   const std::array<std::string, 1> la{"a"}, lb{"b"};
   const ActorId ia = backend.addActor("first", la), ib = backend.addActor("second", lb);
   backend.updateActor(ia, std::span(&a, 1));
   backend.updateActor(ib, std::span(&b, 1));
   DistanceResult result;
   backend.distance(ia, ib, {}, result);
-  excess = 0.0;
-  if (const auto* bullet = dynamic_cast<const BulletBackend*>(&backend))
-    excess = bullet->coveringExcess(ia, 0) + bullet->coveringExcess(ib, 0);
+  slack = backend.linkSlack(ia, 0) + backend.linkSlack(ib, 0);
   return result.found ? result.minimum.distance : NAN;
 }
 
@@ -132,18 +129,20 @@ TEST(DrakeTangentCases, EveryBackend) {
     double worst = 0.0;
     for (const Case& c : drakeCases()) {
       auto backend = makeBackend(name);
-      double excess = 0.0;
-      const double d = backendDistance(*backend, c.first, c.second, excess);
+      double slack = 0.0;
+      const double d = backendDistance(*backend, c.first, c.second, slack);
       ASSERT_TRUE(std::isfinite(d)) << c.label;
-      if (excess == 0.0) {
+      const Accuracy accuracy = backend->accuracy();
+      const double tol = accuracy.tolerance(scaleOf(c));
+      if (accuracy.isExact()) {
         const double err = std::abs(d - c.expected) / scaleOf(c);
         worst = std::max(worst, err);
-        EXPECT_LT(err, 1e-12) << c.label << ": " << d;
+        EXPECT_LE(std::abs(d - c.expected), tol) << c.label << ": " << d;
       } else {
-        // A covering of the capsules: never farther, never closer by more than the excess,
+        // A covering of the capsules: never farther, never closer by more than the slack,
         // and an overlap where the capsules overlap.
-        EXPECT_LE(d, c.expected + 1e-12 * scaleOf(c)) << c.label;
-        EXPECT_GE(d, c.expected - excess - 1e-12 * scaleOf(c)) << c.label;
+        EXPECT_LE(d, c.expected + tol) << c.label;
+        EXPECT_GE(d, c.expected - slack - tol) << c.label;
         if (c.expected < 0) {
           EXPECT_LT(d, 0.0) << c.label;
         }

@@ -18,10 +18,6 @@
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/scenario/replay.hpp"
 #include "volume_report.hpp"
-#if __has_include("hriprox/bullet/sphere_set_model.hpp")
-#include "hriprox/bullet/sphere_set_model.hpp"
-#define HRIPROX_COMPARE_HAVE_BULLET 1
-#endif
 
 namespace hriprox::cli {
 namespace {
@@ -51,26 +47,17 @@ std::string fmt(double v, const char* f = "%.1f") {
   return buf;
 }
 
-// Primitives per actor of a backend's representation: links for capsules, spheres for sets.
-std::vector<std::size_t> primitivesPerActor(const std::string& backend, const scenario::ReplayResult& r) {
+// Primitives per actor of a backend's representation (links for capsules, spheres for sets),
+// as the backend itself counts them for the scenario's actors.
+std::vector<std::size_t> primitivesPerActor(const std::string& backend_name, const scenario::ReplayResult& r) {
+  const std::unique_ptr<ProximityBackend> backend = makeBackend(backend_name);
   std::vector<std::size_t> out;
   for (std::size_t a = 0; a < r.actor_names.size(); ++a) {
     const std::size_t first = r.actor_first_link[a];
     const std::size_t last = a + 1 < r.actor_names.size() ? r.actor_first_link[a + 1] : r.link_names.size();
-    std::size_t n = last - first;
-#ifdef HRIPROX_COMPARE_HAVE_BULLET
-    if (backend.rfind("bullet", 0) == 0) {
-      std::vector<std::string> names;
-      for (std::size_t l = first; l < last; ++l) names.push_back(r.link_names[l].substr(r.link_names[l].find('/') + 1));
-      std::vector<int> counts(names.size(), 4);
-      const std::string models = sourceDir() + "/models/spheres/";
-      if (backend == "bullet_2380") counts = loadSphereSetModel(models + "martinez_salvador_2380.yaml").countsFor(names, 4);
-      if (backend == "bullet_1886") counts = loadSphereSetModel(models + "balan_bone_1886.yaml").countsFor(names, 4);
-      n = 0;
-      for (int c : counts) n += static_cast<std::size_t>(c);
-    }
-#endif
-    out.push_back(n);
+    std::vector<std::string> names;
+    for (std::size_t l = first; l < last; ++l) names.push_back(r.link_names[l].substr(r.link_names[l].find('/') + 1));
+    out.push_back(backend->primitiveCount(backend->addActor(r.actor_names[a], names)));
   }
   return out;
 }

@@ -6,12 +6,10 @@
 #include "hriprox/error.hpp"
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/io/model_file.hpp"
-#include "hriprox/volume/sphere_union_volume.hpp"
-#if __has_include("hriprox/bullet/sphere_covering.hpp")
+#include "hriprox/backends.hpp"
+#include "hriprox/bullet/bullet_backend.hpp"
 #include "hriprox/bullet/sphere_covering.hpp"
-#include "hriprox/bullet/sphere_set_model.hpp"
-#define HRIPROX_VOLUMES_HAVE_BULLET 1
-#endif
+#include "hriprox/volume/sphere_union_volume.hpp"
 
 namespace hriprox::cli {
 
@@ -25,14 +23,16 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
   std::vector<std::string> bone_names;
   for (const Bone& b : robot.bones()) bone_names.push_back(b.name);
 
-#ifdef HRIPROX_VOLUMES_HAVE_BULLET
-  // Spheres per link of each sphere-set backend (the registry's defaults: 4 per link).
+  // Spheres per link of each sphere-set backend of the registry, as the backend puts them on
+  // an actor with the robot's bone names.
   std::map<std::string, std::vector<int>> counts;
-  counts["bullet"] = std::vector<int>(bone_names.size(), 4);
-  const std::string models = sourceDir() + "/models/spheres/";
-  counts["bullet_2380"] = loadSphereSetModel(models + "martinez_salvador_2380.yaml").countsFor(bone_names, 4);
-  counts["bullet_1886"] = loadSphereSetModel(models + "balan_bone_1886.yaml").countsFor(bone_names, 4);
-#endif
+  for (const std::string& name : backendNames()) {
+    const std::unique_ptr<ProximityBackend> backend = makeBackend(name);
+    const auto* spheres = dynamic_cast<const BulletBackend*>(backend.get());
+    if (spheres == nullptr) continue;
+    const ActorId id = backend->addActor("robot", bone_names);
+    for (std::uint32_t l = 0; l < bone_names.size(); ++l) counts[name].push_back(spheres->sphereCount(id, l));
+  }
 
   volumes::LinkVolumeOptions fit_options;
   if (!options.fits) {
@@ -64,7 +64,6 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
     r.fit.sphere.radius += kPad;
     for (auto& c : r.fit.coverings)
       for (Sphere& s : c.spheres) s.radius += kPad;
-#ifdef HRIPROX_VOLUMES_HAVE_BULLET
     for (const auto& [name, per_link] : counts) {
       const int k = per_link[b];
       std::vector<Eigen::Vector3d> centres(k);
@@ -74,7 +73,6 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
       for (const auto& c : centres) spheres.push_back({c, cov.radius});
       r.sphere_sets[name] = volumes::sphereUnionVolume(spheres, 512);
     }
-#endif
     out.push_back(std::move(r));
   }
   return out;

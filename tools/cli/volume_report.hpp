@@ -19,7 +19,7 @@ struct RobotLinkReport {
   volumes::LinkVolumes fit;  // real volume and the shapes fitted to the mesh (mesh frame, m)
   Capsule model_capsule;     // the robot model's bone with its surface radius (node frame)
   // Union volume (m³) of the spheres a Bullet backend puts on the model capsule, by backend
-  // name ("bullet", "bullet_2380", "bullet_1886"); empty without the Bullet backend.
+  // name: every Bullet sphere-set backend of the registry ("bullet", "bullet_2380", "bullet_1886").
   std::map<std::string, volumes::SphereUnionVolume> sphere_sets;
 };
 

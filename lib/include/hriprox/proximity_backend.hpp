@@ -69,6 +69,33 @@ struct DistanceResult {
   }
 };
 
+// What a backend promises about every distance it reports, measured against the exact signed
+// distance d* of the two capsules (segment distance minus both radii), after Drake's
+// characterisation table of its distance queries. The tolerance of a pair is
+//   tol = relative · scale + absolute   (metres),
+// scale being the scene scale: the largest |coordinate|, radius or core length of the two
+// capsules. Every reported pair (Minimum, PerPair, PerLink) satisfies:
+//   Exact:         |d − d*| <= tol
+//   Conservative:  d <= max(d*, 0) + tol           (never farther; an overlap stays one)
+//                  d >= d* − slack_a − slack_b − tol   (slack: linkSlack() of each link)
+// A conservative backend's pairs may also be reported where the capsules are farther than
+// max_distance (its representation is nearer), never the other way round.
+struct Accuracy {
+  enum class Kind { Exact, Conservative };
+  Kind kind = Kind::Exact;
+  double relative = 0.0;  // of the scene scale
+  double absolute = 0.0;  // metres
+
+  static constexpr Accuracy exact(double relative, double absolute = 0.0) {
+    return {Kind::Exact, relative, absolute};
+  }
+  static constexpr Accuracy conservative(double relative, double absolute = 0.0) {
+    return {Kind::Conservative, relative, absolute};
+  }
+  constexpr double tolerance(double scale) const { return relative * scale + absolute; }
+  constexpr bool isExact() const { return kind == Kind::Exact; }
+};
+
 class ProximityBackend {
  public:
   virtual ~ProximityBackend();
@@ -77,6 +104,17 @@ class ProximityBackend {
   virtual std::string_view name() const = 0;
   // An independent copy with the same actors and state, for use on another thread.
   virtual std::unique_ptr<ProximityBackend> clone() const = 0;
+
+  // --- accuracy contract (see Accuracy; the registry's table in hriprox/backends.hpp) ---
+  virtual Accuracy accuracy() const = 0;
+  // Conservative backends: the most by which the link's representation (for its current
+  // capsule) reaches beyond the capsule, metres. 0 for exact backends (the default).
+  // Throws InputError for an unknown actor or link.
+  virtual double linkSlack(ActorId actor, std::uint32_t link) const;
+  // Primitives that stand for the actor's links in this backend (capsules, spheres, ...):
+  // what one all-pairs query between two actors tests is the product of their counts.
+  // Default: one per link. Throws InputError for an unknown actor.
+  virtual std::size_t primitiveCount(ActorId actor) const;
 
   // --- registration ---
   // Registers an actor with its links (names unique within the actor). Its capsules start

@@ -100,6 +100,8 @@ class ProximityService {
   ProximityService clone() const;
 
   std::string_view backendName() const;
+  // The backend's accuracy contract: exact clearances, or conservative (lower bounds).
+  Accuracy backendAccuracy() const;
 
   // --- scene ---
   // Object names are unique across robots, humans and obstacles. Invalid input throws

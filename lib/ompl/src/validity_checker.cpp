@@ -11,8 +11,6 @@
 
 namespace hriprox {
 
-bool isExactBackend(std::string_view backend_name) { return !backend_name.starts_with("bullet"); }
-
 OmplValidityChecker::OmplValidityChecker(const ::ompl::base::SpaceInformationPtr& si,
                                          const ProximityService& scene, RobotId robot,
                                          ValidityOptions options)
@@ -27,7 +25,7 @@ OmplValidityChecker::OmplValidityChecker(const ::ompl::base::SpaceInformationPtr
     throw InputError("", 0, "state space",
                      "expected a RealVectorStateSpace of " + std::to_string(dof_) +
                          " joint coordinates (see makeJointStateSpace)");
-  const bool exact = options_.exact.value_or(isExactBackend(scene.backendName()));
+  const bool exact = options_.exact.value_or(scene.backendAccuracy().isExact());
   specs_.clearanceComputationType = exact ? ::ompl::base::StateValidityCheckerSpecs::EXACT
                                           : ::ompl::base::StateValidityCheckerSpecs::BOUNDED_APPROXIMATE;
 }

@@ -16,6 +16,20 @@ namespace hriprox {
 // every capsule covered by spheres_per_link spheres), "bullet_2380" and "bullet_1886" (Bullet
 // spheres with the per-link counts of models/spheres/martinez_salvador_2380.yaml (68 human +
 // 35 robot spheres) and balan_bone_1886.yaml (46 + 41)).
+//
+// Accuracy contracts (ProximityBackend::accuracy(); tolerance = relative · scene scale +
+// absolute, see hriprox::Accuracy), each checked by the backend suite
+// (tests/backends/backend_suite_test.cpp):
+//   backend            kind          relative  absolute  slack per link      primitives per link
+//   analytic           exact         1e-14     0         0                   1 capsule
+//   fcl                exact         1e-12     2e-8 m    0                   1 capsule
+//   fcl_broadphase     exact         1e-12     2e-8 m    0                   1 capsule
+//   bullet             conservative  1e-12     0         covering excess     spheres_per_link (4)
+//   bullet_2380        conservative  1e-12     0         covering excess     the model's count
+//   bullet_1886        conservative  1e-12     0         covering excess     the model's count
+// FCL's absolute term: its segment routine compares with absolute epsilons, so nearly parallel
+// segments and micrometre scenes lose up to ~1e-8 m (fcl_characterization_test). A covering's
+// excess is R − r of its k spheres (hriprox/bullet/sphere_covering.hpp).
 struct BackendOptions {
   // Bullet sphere-set backends: spheres per link when covering each capsule (0 = default, 4;
   // for bullet_2380/1886 it applies to links the model does not name), or a sphere-set model

@@ -49,6 +49,11 @@ class BulletBackend final : public ProximityBackend {
 
   std::string_view name() const override { return options_.name; }
   std::unique_ptr<ProximityBackend> clone() const override;
+  // Conservative, with each link's covering excess as its slack, within 1e-12 of the scene
+  // scale (Bullet's sphere–sphere routine in double precision).
+  Accuracy accuracy() const override { return Accuracy::conservative(1e-12); }
+  double linkSlack(ActorId actor, std::uint32_t link) const override { return coveringExcess(actor, link); }
+  std::size_t primitiveCount(ActorId actor) const override { return sphereCount(actor); }
 
   // Spheres covering each link of an actor (fixed at addActor).
   std::size_t sphereCount(ActorId actor) const;

@@ -38,6 +38,10 @@ class FclBackend final : public ProximityBackend {
 
   std::string_view name() const override;
   std::unique_ptr<ProximityBackend> clone() const override;
+  // Exact within 1e-12 of the scene scale plus 2e-8 m: FCL's segment routine compares squared
+  // lengths and determinants with absolute epsilons, so nearly parallel segments and
+  // micrometre scenes lose accuracy by an absolute amount (fcl_characterization_test).
+  Accuracy accuracy() const override { return Accuracy::exact(1e-12, 2e-8); }
   FclMode mode() const { return mode_; }
 
  protected:

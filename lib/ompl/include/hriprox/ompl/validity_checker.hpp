@@ -18,13 +18,10 @@ namespace hriprox {
 struct ValidityOptions {
   double margin = 0.0;  // m: valid states have a clearance strictly above this
   // Whether the backend's distances are exact (capsules: analytic, fcl) or lower bounds of
-  // them (sphere sets that cover the capsules: bullet*). Unset: decided by the backend's name.
+  // them (sphere sets that cover the capsules: bullet*). Unset: the backend's accuracy
+  // contract decides (ProximityBackend::accuracy()).
   std::optional<bool> exact;
 };
-
-// True for the backends whose distances are exact capsule distances; false for the
-// sphere-set ones (names starting with "bullet"), whose distances are lower bounds.
-bool isExactBackend(std::string_view backend_name);
 
 // OMPL requires checkers to be thread-safe while the service is not: each call borrows a
 // clone of the scene from a pool (one per concurrent caller, made on first need), so calls
