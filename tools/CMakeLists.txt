@@ -10,6 +10,36 @@ foreach(_opt ompl)
   endif()
 endforeach()
 target_compile_definitions(hriprox PRIVATE HRIPROX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_include_directories(hriprox PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+
+# The 3D replay page (viewer.html) inlines three.js from the npm package pinned in
+# viewer/package-lock.json: its files are embedded in the binary at build time, so an
+# installed hriprox writes pages without node. `./tools/dev` runs `npm ci` before the build.
+option(HRIPROX_VIEWER "Embed the 3D replay page (needs tools/viewer/node_modules: npm ci --prefix tools/viewer)" ON)
+set(_viewer_assets ${CMAKE_CURRENT_BINARY_DIR}/viewer_assets.cpp)
+if(HRIPROX_VIEWER)
+  set(_viewer ${CMAKE_CURRENT_SOURCE_DIR}/viewer)
+  set(_three ${_viewer}/node_modules/three)
+  set(_viewer_inputs ${_viewer}/viewer.html ${_viewer}/viewer.js ${_three}/package.json ${_three}/build/three.core.js
+                     ${_three}/build/three.module.js ${_three}/examples/jsm/controls/OrbitControls.js)
+  foreach(_f ${_viewer_inputs})
+    if(NOT EXISTS ${_f})
+      message(FATAL_ERROR "hriprox: the replay page needs ${_f}, which is missing. Install the pinned npm packages "
+                          "with `npm ci --prefix tools/viewer` (./tools/dev does this), or configure with "
+                          "-DHRIPROX_VIEWER=OFF to build hriprox without viewer.html.")
+    endif()
+  endforeach()
+  add_custom_command(OUTPUT ${_viewer_assets}
+    COMMAND ${CMAKE_COMMAND} -DOUT=${_viewer_assets} -DVIEWER=${_viewer} -DTHREE=${_three}
+            -P ${_viewer}/embed_assets.cmake
+    DEPENDS ${_viewer}/embed_assets.cmake ${_viewer_inputs}
+    COMMENT "Embedding the replay page and three.js")
+else()
+  file(WRITE ${_viewer_assets}.in "#include \"viewer_assets.hpp\"\nnamespace hriprox::cli {\n"
+       "const std::string_view kThreeVersion;\nstd::span<const ViewerAsset> viewerAssets() { return {}; }\n}\n")
+  configure_file(${_viewer_assets}.in ${_viewer_assets} COPYONLY)
+endif()
+target_sources(hriprox PRIVATE ${_viewer_assets})
 hriprox_warnings(hriprox)
 install(TARGETS hriprox RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 

@@ -84,6 +84,21 @@ TEST_F(ReplayCli, WritesFramesEventsSummaryAndPlots) {
   EXPECT_EQ(rows, 241u);
   EXPECT_GT(stop_rows, 10u);
 
+  // The witness points of min_distance; the capsule trace, one row per frame and bone (the
+  // page itself is checked in headless Chromium: tools/viewer/viewer_test.mjs).
+  EXPECT_NE(header.find(",robot_speed,point_a_x,point_a_y,point_a_z,point_b_x,point_b_y,point_b_z,"), std::string::npos)
+      << header;
+  std::istringstream trace(slurp(out / "capsules.csv"));
+  std::string trace_header;
+  std::getline(trace, trace_header);
+  EXPECT_EQ(trace_header, "frame,time,link,ax,ay,az,bx,by,bz,radius,surface_radius");
+  std::size_t trace_rows = 0;
+  for (std::string line; std::getline(trace, line);) ++trace_rows;
+  EXPECT_EQ(trace_rows, 241u * (8 + 18));  // PA-10 and gypsy18 bones
+  if (r.output.find("viewer.html") != std::string::npos) {
+    EXPECT_GT(fs::file_size(out / "viewer.html"), 100000u);
+  }
+
   const nlohmann::json summary = nlohmann::json::parse(slurp(out / "summary.json"));
   EXPECT_EQ(summary["frames"], 241);
   EXPECT_EQ(summary["backend"], "analytic");
@@ -178,6 +193,11 @@ TEST_F(ReplayCli, DemoComparesBackendsAndWritesPerBackendFiles) {
   EXPECT_TRUE(fs::exists(out / "analytic" / "frames.csv"));
   EXPECT_TRUE(fs::exists(out / "analytic" / "summary.json"));
   EXPECT_TRUE(fs::exists(out / "analytic" / "events.json"));
+  EXPECT_TRUE(fs::exists(out / "analytic" / "capsules.csv"));
+  if (r.output.find("viewer.html") != std::string::npos) {
+    EXPECT_TRUE(fs::exists(out / "analytic" / "viewer.html"));
+    EXPECT_NE(r.output.find("3D replay: open"), std::string::npos) << r.output;
+  }
   // The comparison on screen is also kept in demo.txt.
   std::ifstream in(out / "demo.txt");
   const std::string kept((std::istreambuf_iterator<char>(in)), {});

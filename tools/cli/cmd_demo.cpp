@@ -16,6 +16,7 @@
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/io/scenario_output.hpp"
 #include "replay_support.hpp"
+#include "viewer_page.hpp"
 
 namespace hriprox::cli {
 namespace {
@@ -99,10 +100,14 @@ void runDemo(const DemoArgs& args) {
   bool have_reference = false;
   std::vector<std::string> notes;
   std::vector<std::string> plot_notes;
+  std::string pages;  // the first backend's viewer.html
   for (const std::string& name : backends) {
-    const scenario::ReplayResult r = runReplay(sc, name, "demo " + name);
+    const ReplayRun run = runReplay(sc, name, "demo " + name);
+    const scenario::ReplayResult& r = run.result;
     const std::string dir = (std::filesystem::path(args.out) / name).string();
     io::writeReplayFiles(r, dir);
+    if (const std::string page = writeViewerFiles(*sc, r, run.capsules, dir); !page.empty() && pages.empty())
+      pages = page;
     if (!args.no_plots) {
       const PlotOutcome plots = writeReplayPlots(*sc, r, dir);
       if (!plots.rendered && plot_notes.empty()) plot_notes.push_back(plots.note);
@@ -139,8 +144,10 @@ void runDemo(const DemoArgs& args) {
               "  backend (after its culling); wall = elapsed time per frame (includes preemption on a loaded\n"
               "  machine), CPU = this thread's CPU time per frame, query = time inside the backend.\n");
   for (const std::string& n : plot_notes) report.print("  %s\n", n.c_str());
-  report.print("  written to %s/<backend>/: frames.csv, events.json, summary.json%s\n", args.out.c_str(),
+  report.print("  written to %s/<backend>/: frames.csv, events.json, summary.json, capsules.csv%s%s\n", args.out.c_str(),
+              pages.empty() ? "" : ", viewer.html",
               args.no_plots || !plot_notes.empty() ? "" : ", fig4_rates, fig6_robot_radii, fig7_human_radii, distance (.png, .svg)");
+  if (!pages.empty()) report.print("  3D replay: open %s in a browser\n", pages.c_str());
   const std::string summary = (std::filesystem::path(args.out) / "demo.txt").string();
   report.print("  this comparison: %s\n", summary.c_str());
   std::ofstream(summary) << report.text;

@@ -1,5 +1,6 @@
 // `hriprox replay SCENARIO`: runs a scenario frame by frame (trackers, backend, safety
-// monitor, closed loop) and writes frames.csv, events.json, summary.json and plots.
+// monitor, closed loop) and writes frames.csv, events.json, summary.json, capsules.csv,
+// viewer.html (the 3D replay page) and plots.
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/io/scenario_output.hpp"
 #include "replay_support.hpp"
+#include "viewer_page.hpp"
 
 namespace hriprox::cli {
 namespace {
@@ -35,8 +37,10 @@ void runReplayCommand(const ReplayArgs& args) {
                 p.human_speed, p.reaction_time, p.stopping_time, p.reaction_time, p.stopping_time, p.intrusion,
                 p.uncertainty);
   }
-  const scenario::ReplayResult r = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")");
+  const ReplayRun run = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")");
+  const scenario::ReplayResult& r = run.result;
   io::writeReplayFiles(r, args.out);
+  const std::string page = writeViewerFiles(*sc, r, run.capsules, args.out);
   std::printf("%s with %s: %zu frames of %g s\n", sc->name.c_str(), args.backend.c_str(), r.frameCount(), r.period);
   for (std::size_t m = 0; m < r.monitor_names.size(); ++m) {
     std::printf("  %s: minimum distance %.3f m; stops:", r.monitor_names[m].c_str(), scenario::minimumDistance(r, m));
@@ -55,8 +59,9 @@ void runReplayCommand(const ReplayArgs& args) {
     const PlotOutcome plots = writeReplayPlots(*sc, r, args.out);
     if (!plots.rendered) std::printf("  %s\n", plots.note.c_str());
   }
-  std::printf("  written to %s/ (frames.csv, events.json, summary.json%s)\n", args.out.c_str(),
-              args.no_plots ? "" : ", plots");
+  std::printf("  written to %s/ (frames.csv, events.json, summary.json, capsules.csv%s%s)\n", args.out.c_str(),
+              page.empty() ? "" : ", viewer.html", args.no_plots ? "" : ", plots");
+  if (!page.empty()) std::printf("  3D replay: open %s in a browser\n", page.c_str());
 }
 
 const bool registered = registerCommand(
@@ -76,12 +81,16 @@ const bool registered = registerCommand(
       sub.footer(
           "Writes into the output directory:\n"
           "  frames.csv    one row per frame: time, min_distance (m), link_a, link_b, state (RUN/STOP),\n"
-          "                reason, threshold (m), robot_speed (m/s, fastest link), pair_tests,\n"
+          "                reason, threshold (m), robot_speed (m/s, fastest link), point_a_x..z and\n"
+          "                point_b_x..z (witness points of min_distance, robot and human side, m), pair_tests,\n"
           "                frame_us, query_us, frame_cpu_us (wall, backend and\n"
           "                CPU time, us), input:<actor> (ok or why the frame was refused), the\n"
           "                dynamic radius of every link (<actor>/<link>, m), traced rates\n"
           "  events.json   every change of the monitor's state or reason\n"
           "  summary.json  frames, stop intervals, minimum distance, pair tests, per-frame time\n"
+          "  capsules.csv  one row per frame and link: frame, time, link, ax..bz (end points, m), radius\n"
+          "                (dynamic, m), surface_radius (m): the capsules the backend held\n"
+          "  viewer.html   the replay in 3D, one self-contained page: open it in a browser\n"
           "  *.png, *.svg  radii (paper Figs. 6, 7), rates (Fig. 4), distance (needs gnuplot)");
       sub.callback([args] { runReplayCommand(*args); });
     });

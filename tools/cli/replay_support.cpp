@@ -27,8 +27,8 @@ bool commandWorks(const std::string& command) { return std::system((command + " 
 
 }  // namespace
 
-scenario::ReplayResult runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::string& backend,
-                                 const std::string& label) {
+ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::string& backend,
+                    const std::string& label) {
   scenario::ReplayOptions options;
   const bool tty = isatty(STDERR_FILENO) != 0;
   const auto start = std::chrono::steady_clock::now();
@@ -48,9 +48,16 @@ scenario::ReplayResult runReplay(std::shared_ptr<const scenario::Scenario> sc, c
                 << "/" << total << " frames)" << std::flush;
     };
   }
-  scenario::ReplayResult result = scenario::replayScenario(std::move(sc), makeBackend(backend), std::move(options));
+  scenario::ReplayEngine engine(std::move(sc), makeBackend(backend), std::move(options));
+  ReplayRun run;
+  run.capsules = io::beginCapsuleTrace(engine);
+  while (!engine.done()) {
+    engine.step();
+    io::recordCapsules(engine, run.capsules);
+  }
+  run.result = engine.takeResult();
   if (shown) std::cerr << "\r\033[K" << std::flush;
-  return result;
+  return run;
 }
 
 PlotOutcome writeReplayPlots(const scenario::Scenario& sc, const scenario::ReplayResult& r, const std::string& dir) {

@@ -1,20 +1,26 @@
-// Shared by `hriprox replay` and `hriprox demo`: run a scenario with a progress bar, write
-// its files and render its plots with gnuplot (tools/plots/timeseries.gp).
+// Shared by `hriprox replay` and `hriprox demo`: run a scenario with a progress bar, recording
+// its capsules, and render its plots with gnuplot (tools/plots/timeseries.gp).
 #pragma once
 
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "hriprox/io/capsule_trace.hpp"
 #include "hriprox/scenario/replay.hpp"
 #include "hriprox/scenario/scenario.hpp"
 
 namespace hriprox::cli {
 
+struct ReplayRun {
+  scenario::ReplayResult result;
+  io::CapsuleTrace capsules;  // what the backend held in every frame (for viewer.html)
+};
+
 // Replays `scenario` with the backend called `backend`. On a terminal (standard error) a
 // progress bar appears once the run has taken longer than a second; otherwise it is quiet.
-scenario::ReplayResult runReplay(std::shared_ptr<const scenario::Scenario> scenario, const std::string& backend,
-                                 const std::string& label);
+ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> scenario, const std::string& backend,
+                    const std::string& label);
 
 struct PlotOutcome {
   bool rendered = false;           // false when gnuplot is missing or failed

@@ -18,8 +18,9 @@ namespace {
 using scenario::ReplayResult;
 
 // The columns of one monitor (writeFramesCsv writes them in this order).
-constexpr const char* kMonitorColumns[] = {"min_distance", "link_a", "link_b", "state", "reason", "threshold",
-                                           "robot_speed"};
+constexpr const char* kMonitorColumns[] = {"min_distance", "link_a", "link_b", "state",     "reason",
+                                           "threshold",    "robot_speed", "point_a_x", "point_a_y", "point_a_z",
+                                           "point_b_x",    "point_b_y",   "point_b_z"};
 
 std::vector<std::string> framesHeader(const ReplayResult& r) {
   std::vector<std::string> h{"time"};
@@ -79,6 +80,11 @@ void writeFramesCsv(const ReplayResult& r, std::ostream& out) {
       number(out, mr.threshold);
       out << ',';
       number(out, mr.robot_speed);
+      for (const Eigen::Vector3d* p : {&mr.point_a, &mr.point_b})
+        for (int i = 0; i < 3; ++i) {
+          out << ',';
+          number(out, (*p)[i]);
+        }
     }
     if (nm == 0) out << std::string(std::size(kMonitorColumns), ',');
     out << ',' << fr.pair_tests << ',';

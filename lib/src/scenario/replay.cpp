@@ -283,6 +283,8 @@ void ReplayEngine::step() {
         rec.distance = m.query.minimum.distance;
         rec.link_a = static_cast<std::int32_t>(r.actor_first_link[check.robot] + m.query.minimum.a.link);
         rec.link_b = static_cast<std::int32_t>(r.actor_first_link[h] + m.query.minimum.b.link);
+        rec.point_a = m.query.minimum.point_a;
+        rec.point_b = m.query.minimum.point_b;
       }
     }
     in.distance = rec.distance;

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <span>
 #include <string>
@@ -59,6 +60,9 @@ struct MonitorRecord {
   double distance = 0.0;      // m, min signed distance robot–humans (NaN when none)
   std::int32_t link_a = -1;   // index into ReplayResult::link_names (robot side), -1: none
   std::int32_t link_b = -1;   // (human side)
+  // Witness points of that distance on the two dynamic surfaces (world, m); NaN when none.
+  Eigen::Vector3d point_a = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d point_b = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   MonitorState state = MonitorState::Stop;
   StopReason reason = StopReason::WarmingUp;
   double threshold = 0.0;     // m, the monitor's threshold in this frame (fixed or S_p)

@@ -11,8 +11,9 @@
 namespace hriprox::io {
 
 // Columns: time; min_distance, link_a, link_b, state, reason, threshold (m: fixed, or the
-// protective separation distance), robot_speed (m/s, fastest link) of the first monitor
-// (further monitors add the same columns prefixed "<robot>:"); pair_tests; frame_us, query_us,
+// protective separation distance), robot_speed (m/s, fastest link), point_a_x … point_b_z (the
+// witness points of min_distance on the robot's and the human's dynamic surface, world, m) of
+// the first monitor (further monitors add the same columns prefixed "<robot>:"); pair_tests; frame_us, query_us,
 // frame_cpu_us (wall, backend and CPU time of the frame, µs); one
 // "input:<actor>" column per actor (ok, dropped, non_finite, ...), one dynamic-radius column
 // per link "<actor>/<link>" (m), and per trace "<name>:value", "<name>:rate",

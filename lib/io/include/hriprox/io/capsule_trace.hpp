@@ -1,0 +1,49 @@
+// The capsules of a replay, frame by frame: what the backend held for every link of every
+// actor (end points and dynamic radius, world frame), recorded from outside the replay engine
+// after each step. The 3D replay page (viewer.html) draws it; capsules.csv gives it to other
+// tools.
+#pragma once
+
+#include <cstddef>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "hriprox/scenario/replay.hpp"
+
+namespace hriprox::io {
+
+struct CapsuleTrace {
+  std::vector<std::string> actor_names;
+  std::vector<scenario::ActorKind> actor_kinds;
+  std::vector<std::string> link_names;   // "<actor>/<link>", the order of ReplayResult::link_names
+  std::vector<std::size_t> link_actor;   // actor index of each link
+  std::vector<float> surface_radius;     // m, per link (the radius at rest)
+  std::vector<double> time;              // s, per recorded frame
+  // Frame-major, kValues floats per link: a.x a.y a.z b.x b.y b.z r (world, m; r the dynamic
+  // radius). Single precision: the trace is for looking at, not for the safety decision
+  // (frames.csv keeps the distances and witness points to 9 digits).
+  static constexpr std::size_t kValues = 7;
+  std::vector<float> values;
+
+  std::size_t frameCount() const { return time.size(); }
+  const float* at(std::size_t frame, std::size_t link) const {
+    return values.data() + (frame * link_names.size() + link) * kValues;
+  }
+};
+
+// An empty trace with the engine's actors and links, room for every frame.
+CapsuleTrace beginCapsuleTrace(const scenario::ReplayEngine& engine);
+
+// Appends the frame the engine has just run. An actor's capsules change only on frames whose
+// input was accepted ("ok"): on any other frame the backend kept the last ones, and so does
+// the trace.
+void recordCapsules(const scenario::ReplayEngine& engine, CapsuleTrace& trace);
+
+// capsules.csv: one row per frame and link,
+//   frame,time,link,ax,ay,az,bx,by,bz,radius,surface_radius
+// (link "<actor>/<link>", metres and seconds); each value in the shortest text that reads back
+// as the same float.
+void writeCapsulesCsv(const CapsuleTrace& trace, std::ostream& out);
+
+}  // namespace hriprox::io
