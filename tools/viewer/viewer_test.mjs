@@ -215,12 +215,19 @@ async function testScenario(browser, name) {
   await page.close();
 }
 
-const browser = await puppeteer.launch({
-  executablePath: args.chromium,
-  headless: true,
-  // Software WebGL (SwiftShader) must be asked for in current Chromium; no sandbox as root.
-  args: ['--no-sandbox', '--enable-unsafe-swiftshader'],
-});
+let browser;
+try {
+  browser = await puppeteer.launch({
+    executablePath: args.chromium,
+    headless: true,
+    // Software WebGL (SwiftShader) must be asked for in current Chromium; no sandbox as root.
+    args: ['--no-sandbox', '--enable-unsafe-swiftshader'],
+    protocolTimeout: 120000,
+  });
+} catch (e) {
+  console.log(`FAIL: cannot start ${args.chromium} headless: ${e.message}`);
+  process.exit(1);
+}
 try {
   fs.mkdirSync(args.out, { recursive: true });
   for (const name of (args.only || 'crossing,assembly').split(',')) await testScenario(browser, name);
