@@ -31,3 +31,8 @@ file(GLOB _cmake_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(_c ${_cmake_tests})
   include(${_c})
 endforeach()
+
+# The Python module's pytest suites (tests/python), when the module is built.
+if(TARGET hriprox_python)
+  add_subdirectory(python)
+endif()

@@ -1,0 +1,87 @@
+# The Python module `hriprox` (pybind11 over numpy): a package directory hriprox/ with
+# __init__.py and the extension _hriprox, laid out in the build tree as in an installed prefix
+# (build/lib/python/hriprox), so PYTHONPATH=build/lib/python imports it without installing.
+#
+# The interpreter is the first `python3` on PATH that imports numpy and pybind11 (developer
+# machines may put an interpreter without numpy first, e.g. pyenv's); set Python3_EXECUTABLE
+# to choose another. The module, its tests and its benchmark all use that interpreter.
+
+# Finds an interpreter with numpy and pybind11; sets _hriprox_python (empty when none).
+function(hriprox_find_python_with_numpy)
+  set(_candidates)
+  if(Python3_EXECUTABLE)
+    list(APPEND _candidates ${Python3_EXECUTABLE})
+  else()
+    string(REPLACE ":" ";" _path "$ENV{PATH}")
+    foreach(_dir ${_path})
+      foreach(_name python3 python)
+        if(EXISTS ${_dir}/${_name} AND NOT IS_DIRECTORY ${_dir}/${_name})
+          list(APPEND _candidates ${_dir}/${_name})
+        endif()
+      endforeach()
+    endforeach()
+  endif()
+  foreach(_py ${_candidates})
+    execute_process(COMMAND ${_py} -c "import numpy, pybind11; print(pybind11.get_cmake_dir())"
+                    RESULT_VARIABLE _rc OUTPUT_VARIABLE _out ERROR_QUIET OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(_rc EQUAL 0)
+      set(_hriprox_python ${_py} PARENT_SCOPE)
+      set(_hriprox_pybind11_dir ${_out} PARENT_SCOPE)
+      return()
+    endif()
+  endforeach()
+  set(_hriprox_python "" PARENT_SCOPE)
+endfunction()
+
+hriprox_find_python_with_numpy()
+set(_python_found OFF)
+if(_hriprox_python)
+  set(Python3_EXECUTABLE ${_hriprox_python} CACHE FILEPATH "Python interpreter of the hriprox module (imports numpy)")
+  find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+  if(Python3_FOUND AND Python3_NumPy_FOUND)
+    find_package(pybind11 2.10 CONFIG HINTS ${_hriprox_pybind11_dir})
+    if(pybind11_FOUND)
+      set(_python_found ON)
+    endif()
+  endif()
+endif()
+
+option(HRIPROX_BUILD_PYTHON "Build the Python module (pybind11, numpy)" ${_python_found})
+if(NOT HRIPROX_BUILD_PYTHON)
+  message(STATUS "hriprox: Python module not built (needs python3 with numpy and pybind11: "
+                 "python3-dev python3-numpy pybind11-dev python3-pybind11)")
+  return()
+endif()
+if(NOT _python_found)
+  message(FATAL_ERROR "hriprox: HRIPROX_BUILD_PYTHON is ON but no python3 on PATH imports numpy and pybind11, "
+                      "or its headers are missing (Debian: python3-dev python3-numpy pybind11-dev python3-pybind11; "
+                      "or set Python3_EXECUTABLE)")
+endif()
+message(STATUS "hriprox: Python module for ${Python3_EXECUTABLE} (Python ${Python3_VERSION}, numpy ${Python3_NumPy_VERSION})")
+
+set(HRIPROX_PYTHON_BUILD_DIR ${CMAKE_CURRENT_BINARY_DIR} CACHE INTERNAL "PYTHONPATH of the module in the build tree")
+# Where `cmake --install` puts the package, relative to the prefix: the interpreter's
+# posix_prefix scheme (lib/pythonX.Y/site-packages), which a PYTHONPATH or a venv can point at.
+execute_process(COMMAND ${Python3_EXECUTABLE} -c
+  "import sysconfig; print(sysconfig.get_path('platlib', 'posix_prefix', vars={'base': '', 'platbase': ''}).lstrip('/'))"
+  OUTPUT_VARIABLE _site OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(HRIPROX_PYTHON_INSTALL_DIR ${_site} CACHE STRING "Install directory of the Python package, relative to the prefix")
+
+file(GLOB _py_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# NO_EXTRAS: no link-time optimisation (slow to link, and its serial-LTRANS note is a warning).
+pybind11_add_module(hriprox_python MODULE NO_EXTRAS ${_py_src})
+set_target_properties(hriprox_python PROPERTIES OUTPUT_NAME _hriprox
+  LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hriprox)
+target_link_libraries(hriprox_python PRIVATE hriprox::backends hriprox::io Python3::NumPy)
+target_compile_definitions(hriprox_python PRIVATE HRIPROX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hriprox_warnings(hriprox_python)
+
+# The pure-Python part of the package, copied next to the extension.
+file(GLOB _py_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/hriprox/*.py)
+foreach(_f ${_py_files})
+  get_filename_component(_n ${_f} NAME)
+  configure_file(${_f} ${CMAKE_CURRENT_BINARY_DIR}/hriprox/${_n} COPYONLY)
+endforeach()
+
+install(TARGETS hriprox_python LIBRARY DESTINATION ${HRIPROX_PYTHON_INSTALL_DIR}/hriprox)
+install(FILES ${_py_files} DESTINATION ${HRIPROX_PYTHON_INSTALL_DIR}/hriprox)

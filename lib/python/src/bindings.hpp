@@ -1,0 +1,14 @@
+// One function per area of the module, each in its own file.
+#pragma once
+
+#include <pybind11/pybind11.h>
+
+namespace hriprox::python {
+
+void bindGeometry(pybind11::module_& m);   // Capsule, distance
+void bindModels(pybind11::module_& m);     // Skeleton, load_skeleton, forward_kinematics
+void bindTracking(pybind11::module_& m);   // ActorTracker
+void bindService(pybind11::module_& m);    // ProximityService
+void bindScenarios(pybind11::module_& m);  // replay, compare, volumes
+
+}  // namespace hriprox::python

@@ -1,0 +1,29 @@
+# pytest suites of the Python module, one ctest per tests/python/test_*.py, run with the
+# interpreter the module was built for and PYTHONPATH at the module in the build tree. They
+# compare with the `hriprox` command (HRIPROX_CLI) and with hriprox_python_reference (the
+# C++ API on the same inputs).
+add_executable(hriprox_python_reference reference.cpp)
+target_link_libraries(hriprox_python_reference PRIVATE hriprox::backends hriprox::io)
+target_compile_definitions(hriprox_python_reference PRIVATE HRIPROX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+hriprox_warnings(hriprox_python_reference)
+
+set(_env
+  PYTHONPATH=${HRIPROX_PYTHON_BUILD_DIR}
+  HRIPROX_CLI=$<TARGET_FILE:hriprox>
+  HRIPROX_PYTHON_REFERENCE=$<TARGET_FILE:hriprox_python_reference>
+  PYTHONDONTWRITEBYTECODE=1)
+file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
+foreach(_t ${_py_tests})
+  get_filename_component(_name ${_t} NAME_WE)
+  add_test(NAME python_${_name}
+    COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${_t}
+    WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  set_tests_properties(python_${_name} PROPERTIES ENVIRONMENT "${_env}" TIMEOUT 300 LABELS python)
+endforeach()
+
+# `cmake --install` into a fresh prefix, then `import hriprox` from that prefix alone.
+add_test(NAME python_install_import
+  COMMAND ${CMAKE_COMMAND} -DHRIPROX_BUILD_DIR=${PROJECT_BINARY_DIR} -DPYTHON=${Python3_EXECUTABLE}
+    -DSITE_DIR=${HRIPROX_PYTHON_INSTALL_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_import
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/install_import.cmake)
+set_tests_properties(python_install_import PROPERTIES TIMEOUT 300 LABELS "python;packaging")
