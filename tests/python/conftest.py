@@ -3,6 +3,7 @@ command and the C++ reference program are (ctest passes the last two in the envi
 
 import os
 import subprocess
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -13,6 +14,10 @@ import hriprox
 REPO = Path(__file__).resolve().parents[2]
 MODELS = REPO / "models"
 SHARED = REPO.parent / "shared" / "data"
+EXAMPLES = REPO / "tools" / "examples"
+
+sys.path.insert(0, str(EXAMPLES))
+import pa10_human_scene  # noqa: E402
 
 
 def _program(variable):
@@ -55,36 +60,12 @@ def gypsy18():
     return hriprox.load_skeleton(str(MODELS / "human" / "gypsy18.yaml"))
 
 
-def standing_operator(human):
-    """The operator of tools/examples/pa10_human_scene.hpp: standing, arms down, 0.85 m in front
-    of the PA-10, turned from gypsy18's Y-up frame into the Z-up world, facing the robot."""
-    q = np.zeros(human.dof)
-    q[human.find_coordinate("hips.py")] = 0.899
-    q[human.find_coordinate("left_upper_arm.z")] = np.deg2rad(-90.0)
-    q[human.find_coordinate("right_upper_arm.z")] = np.deg2rad(90.0)
-    c, s = np.cos(np.deg2rad(90.0)), np.sin(np.deg2rad(90.0))
-    base = np.array([[1, 0, 0, 0.0], [0, c, -s, 0.85], [0, s, c, 0.0], [0, 0, 0, 1]])
-    return q, base
-
-
 def pa10_scene(arm, human, backend="analytic"):
-    """The scene of pa10_human_scene.hpp built through the Python API: returns (service, robot,
-    start, goal, margin)."""
-    q, base = standing_operator(human)
-    tracker = hriprox.ActorTracker(human, period=0.01)
-    tracker.push(0.00, q, base)
-    tracker.push(0.01, q, base)
-    service = hriprox.ProximityService(backend)
-    robot = service.add_robot("pa10", arm, self_collision=True)
-    allowed = service.colliding_link_pairs(robot, np.zeros(arm.dof))
-    service.remove_object("pa10")
-    robot = service.add_robot("pa10", arm, self_collision=True, allowed_pairs=allowed)
-    service.add_human("operator", human)
-    service.set_human("operator", tracker)
-    d = np.deg2rad
-    start = np.array([d(90), d(-60), 0, d(-30), 0, 0, 0])
-    goal = np.array([d(-90), d(-60), 0, d(-30), 0, 0, 0])
-    return service, robot, start, goal, 0.15
+    """The scene of pa10_human_scene.hpp built through the Python API
+    (tools/examples/pa10_human_scene.py): returns (service, robot, start, goal, margin)."""
+    service, robot, _, _ = pa10_human_scene.make_scene(backend, arm=arm, human=human)
+    start, goal = pa10_human_scene.start_and_goal()
+    return service, robot, start, goal, pa10_human_scene.MARGIN
 
 
 def random_configurations(skeleton, n, seed):
