@@ -12,11 +12,14 @@
         [--json bench/results/python-DATE.json]
 
 Times are CPU seconds of this process (time.process_time) around each call, medians over
---repetitions; the C++ side is Google Benchmark's CPU time (median of 3 repetitions)."""
+--repetitions; the C++ side is Google Benchmark's CPU time (median of 3 repetitions). C++ and
+Python take turns for --rounds rounds and each side's median over the rounds is reported, so a
+change of the machine's load during the run falls on both."""
 
 import argparse
 import datetime
 import json
+import os
 import platform
 import subprocess
 import sys
@@ -76,26 +79,33 @@ def per_item(call, items, repetitions):
     return float(np.median(times))
 
 
+def python_side(repetitions):
+    """Seconds per item of the four Python calls, in the order of the rows in main()."""
+    service, robot, arm, _ = make_scene("analytic")
+    rng = np.random.default_rng(2024)
+    q = rng.uniform(arm.lower, arm.upper, (4096, arm.dof))  # 4096 distinct configurations
+    clear_fast = per_item(lambda: service.clearance(robot, q, details=False), len(q), repetitions)
+    clear_full = per_item(lambda: service.clearance(robot, q), len(q), repetitions)
+
+    n = 1 << 14  # as PairDistance: 16 384 distinct pairs, points in a 1 m cube, radii 0..0.1 m
+    a, b, c, d = (rng.uniform(-0.5, 0.5, (n, 3)) for _ in range(4))
+    ra, rb = rng.uniform(0, 0.1, n), rng.uniform(0, 0.1, n)
+    dist_full = per_item(lambda: hriprox.distance(a, b, ra, c, d, rb), n, repetitions)
+    dist_fast = per_item(lambda: hriprox.distance(a, b, ra, c, d, rb, witnesses=False), n, repetitions)
+    return clear_fast, clear_full, dist_full, dist_fast
+
+
 def main():
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--bench", default=str(REPO / "build" / "bench" / "hriprox_bench"), help="hriprox_bench binary")
     p.add_argument("--json", help="write the results to this file")
     p.add_argument("--repetitions", type=int, default=15)
+    p.add_argument("--rounds", type=int, default=3)
     args = p.parse_args()
 
-    cpp = cpp_benchmarks(args.bench)
-
-    service, robot, arm, _ = make_scene("analytic")
-    rng = np.random.default_rng(2024)
-    q = rng.uniform(arm.lower, arm.upper, (4096, arm.dof))  # 4096 distinct configurations
-    clear_fast = per_item(lambda: service.clearance(robot, q, details=False), len(q), args.repetitions)
-    clear_full = per_item(lambda: service.clearance(robot, q), len(q), args.repetitions)
-
-    n = 1 << 14  # as PairDistance: 16 384 distinct pairs, points in a 1 m cube, radii 0..0.1 m
-    a, b, c, d = (rng.uniform(-0.5, 0.5, (n, 3)) for _ in range(4))
-    ra, rb = rng.uniform(0, 0.1, n), rng.uniform(0, 0.1, n)
-    dist_full = per_item(lambda: hriprox.distance(a, b, ra, c, d, rb), n, args.repetitions)
-    dist_fast = per_item(lambda: hriprox.distance(a, b, ra, c, d, rb, witnesses=False), n, args.repetitions)
+    rounds = [(cpp_benchmarks(args.bench), python_side(args.repetitions)) for _ in range(args.rounds)]
+    cpp = {name: float(np.median([r[0][name] for r in rounds])) for name in CPP.values()}
+    clear_fast, clear_full, dist_full, dist_fast = (float(np.median([r[1][k] for r in rounds])) for k in range(4))
 
     rows = [
         ("clearance, distances only (N = 4096)", clear_fast, CPP["clearance"]),
@@ -110,6 +120,8 @@ def main():
         "python": platform.python_version(),
         "numpy": np.__version__,
         "units": "seconds per item (CPU time); ratio = Python throughput / C++ throughput",
+        "rounds": args.rounds,
+        "load_average": list(os.getloadavg()),
         "results": [],
     }
     print(f"{result['cpu']} ({result['isa']}), Python {result['python']}, numpy {result['numpy']}")

@@ -51,12 +51,19 @@ def test_every_backend_equals_its_cli_run(backend):
     cli = cli_distances(*pairs, backend=backend)
     np.testing.assert_array_equal(np.array([float(row[0]) for row in cli]), r["distance"])
     np.testing.assert_array_equal(np.array([[float(x) for x in row[1:4]] for row in cli]), r["point_a"])
-    # The capsule backends agree with the analytic one to rounding, sphere sets lie below it.
+    # Each backend keeps its accuracy contract against the exact routine: exact backends within
+    # tolerance, conservative ones never farther (d <= max(d*, 0) + tolerance: an overlap stays one).
     exact = hriprox.distance(*pairs)["distance"]
-    if backend.startswith("fcl"):
-        np.testing.assert_allclose(r["distance"], exact, atol=1e-9)
+    contract = hriprox.backend_accuracy(backend)
+    a, b, ra, c, d, rb = pairs
+    scale = np.max(np.abs(np.hstack([a, b, c, d])), axis=1) + np.maximum(ra, rb)
+    tolerance = contract["relative"] * scale + contract["absolute"]
+    if contract["kind"] == "exact":
+        assert np.all(np.abs(r["distance"] - exact) <= tolerance)
     else:
-        assert np.all(r["distance"] >= exact - 0.3)
+        assert contract["kind"] == "conservative"
+        assert np.all(r["distance"] <= np.maximum(exact, 0) + tolerance)
+        assert np.all(r["distance"][exact < 0] <= tolerance[exact < 0]) and np.any(r["distance"] < exact - 1e-6)
 
 
 def test_witnesses_lie_on_the_surfaces_and_normals_point_from_a_to_b():

@@ -102,5 +102,6 @@ def test_service_errors(pa10, gypsy18):
         hriprox.ProximityService("no_such_backend")
     alone = hriprox.ProximityService()
     assert alone.backend == "analytic"
+    assert alone.accuracy == hriprox.backend_accuracy("analytic") == {"kind": "exact", "relative": 1e-14, "absolute": 0.0}
     r = alone.clearance(alone.add_robot("x", pa10), np.zeros(7))
     assert not r["found"] and math.isinf(r["distance"])  # nothing else in the scene

@@ -1,4 +1,5 @@
 // Capsule and the vectorised capsule-pair distance.
+#include <algorithm>
 #include <array>
 #include <memory>
 #include <sstream>
@@ -55,25 +56,31 @@ py::dict distance(py::handle a_in, py::handle b_in, py::handle ra_in, py::handle
   double* dv = dist.mutable_data();
   if (!witnesses) {
     if (backend_name != "analytic") throw py::value_error("witnesses=False: only with backend='analytic' (the SIMD kernel)");
-    // The batch kernel of the analytic backend, eight pairs per block (what PairDistance times).
-    const std::size_t blocks = (n + analytic::kLanes - 1) / analytic::kLanes;
-    std::vector<analytic::CapsuleBlock> ba(blocks), bb(blocks);
-    std::vector<double> values(blocks * analytic::kLanes);
+    // The batch kernel of the analytic backend, eight pairs per block (what PairDistance times),
+    // packed in chunks that stay in cache rather than all at once.
+    constexpr std::size_t kChunkBlocks = 64;
+    std::vector<analytic::CapsuleBlock> ba(kChunkBlocks), bb(kChunkBlocks);
+    std::vector<double> values(kChunkBlocks * analytic::kLanes);
     {
       py::gil_scoped_release release;
-      for (std::size_t i = 0; i < blocks * analytic::kLanes; ++i) {
-        const std::uint32_t lane = static_cast<std::uint32_t>(i % analytic::kLanes);
-        if (i < n) {
-          const Capsule ca = capsuleAt(a, b, ra, i), cb = capsuleAt(c, d, rb, i);
-          analytic::setLane(ba[i / analytic::kLanes], lane, &ca);
-          analytic::setLane(bb[i / analytic::kLanes], lane, &cb);
-        } else {
-          analytic::setLane(ba[i / analytic::kLanes], lane, nullptr);
-          analytic::setLane(bb[i / analytic::kLanes], lane, nullptr);
+      const analytic::Kernels& kernels = analytic::bestKernels();
+      for (std::size_t first = 0; first < n; first += kChunkBlocks * analytic::kLanes) {
+        const std::size_t count = std::min(n - first, kChunkBlocks * analytic::kLanes);
+        const std::size_t blocks = (count + analytic::kLanes - 1) / analytic::kLanes;
+        for (std::size_t k = 0; k < blocks * analytic::kLanes; ++k) {
+          const auto lane = static_cast<std::uint32_t>(k % analytic::kLanes);
+          if (k < count) {
+            const Capsule ca = capsuleAt(a, b, ra, first + k), cb = capsuleAt(c, d, rb, first + k);
+            analytic::setLane(ba[k / analytic::kLanes], lane, &ca);
+            analytic::setLane(bb[k / analytic::kLanes], lane, &cb);
+          } else {
+            analytic::setLane(ba[k / analytic::kLanes], lane, nullptr);
+            analytic::setLane(bb[k / analytic::kLanes], lane, nullptr);
+          }
         }
+        kernels.lanePairs(ba.data(), bb.data(), blocks, values.data());
+        std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(count), dv + first);
       }
-      analytic::bestKernels().lanePairs(ba.data(), bb.data(), blocks, values.data());
-      std::copy(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(n), dv);
     }
     out["distance"] = dist;
     return out;

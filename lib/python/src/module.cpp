@@ -53,6 +53,13 @@ PYBIND11_MODULE(_hriprox, m) {
   m.def("backend_names", &hriprox::backendNames,
         "Names of the proximity backends of this build, 'analytic' first (e.g. 'fcl', "
         "'fcl_broadphase', 'bullet', 'bullet_2380', 'bullet_1886'). Thread-safe.");
+  m.def(
+      "backend_accuracy",
+      [](const std::string& name) { return hriprox::python::accuracyDict(hriprox::makeBackend(name)->accuracy()); },
+      py::arg("name"),
+      "A backend's accuracy contract: {'kind': 'exact' (distances within tolerance of the true "
+      "ones) or 'conservative' (lower bounds), 'relative' (of the scene scale), 'absolute' (m)}; "
+      "tolerance = relative * scale + absolute. Thread-safe.");
   m.attr("_source_models_dir") = HRIPROX_SOURCE_DIR "/models";
 
   hriprox::python::bindGeometry(m);

@@ -163,6 +163,14 @@ parallel. Entering one instance from two threads at once raises RuntimeError.)";
 
 }  // namespace
 
+py::dict accuracyDict(const Accuracy& a) {
+  py::dict out;
+  out["kind"] = a.isExact() ? "exact" : "conservative";
+  out["relative"] = a.relative;
+  out["absolute"] = a.absolute;
+  return out;
+}
+
 void bindService(py::module_& m) {
   py::class_<Service>(m, "ProximityService", kServiceDoc)
       .def(py::init([](const std::string& backend, int spheres_per_link, const std::string& sphere_model,
@@ -177,6 +185,8 @@ void bindService(py::module_& m) {
            py::arg("sphere_model") = "", py::arg("models_dir") = "",
            "backend: a name of backend_names(); the sphere options apply to the Bullet backends.")
       .def_property_readonly("backend", [](Service& s) { return std::string(Use(s)->backendName()); })
+      .def_property_readonly("accuracy", [](Service& s) { return accuracyDict(Use(s)->backendAccuracy()); },
+                             "the backend's accuracy contract (see backend_accuracy)")
       .def(
           "clone", [](Service& s) { return std::make_unique<Service>(Use(s)->clone()); },
           "A deep, independent copy (one per thread); costs a few microseconds.")
