@@ -49,6 +49,14 @@ py::dict framesColumns(const ReplayResult& r) {
     c[py::str(p + "reason")] = strings(n, [&](std::size_t f) { return std::string(toString(r.monitor(f, m).reason)); });
     c[py::str(p + "threshold")] = column(n, [&](std::size_t f) { return r.monitor(f, m).threshold; });
     c[py::str(p + "robot_speed")] = column(n, [&](std::size_t f) { return r.monitor(f, m).robot_speed; });
+    for (int k = 0; k < 3; ++k) {
+      const std::string axis(1, "xyz"[k]);
+      c[py::str(p + "point_a_" + axis)] = column(n, [&](std::size_t f) { return r.monitor(f, m).point_a[k]; });
+    }
+    for (int k = 0; k < 3; ++k) {
+      const std::string axis(1, "xyz"[k]);
+      c[py::str(p + "point_b_" + axis)] = column(n, [&](std::size_t f) { return r.monitor(f, m).point_b[k]; });
+    }
   }
   c["pair_tests"] = column(n, [&](std::size_t f) { return static_cast<double>(r.frames[f].pair_tests); });
   c["frame_us"] = column(n, [&](std::size_t f) { return r.frames[f].frame_seconds * 1e6; });
