@@ -42,8 +42,25 @@ RadiusOptions radiusOptions(const TrackerOptions& o) {
   r.period = o.period;
   r.reaction_time = o.reaction_time;
   r.max_acceleration = o.max_acceleration;
+  r.limits = o.limits;
   validate(r);
   return r;
+}
+
+// The Reachable limits of every bone.
+std::vector<MotionLimits> boneLimits(const Skeleton& skeleton, const TrackerOptions& o) {
+  const std::size_t n = skeleton.bones().size();
+  if (o.radius != RadiusModel::Reachable) return std::vector<MotionLimits>(n, o.limits);  // unused
+  if (o.bone_limits.empty()) {
+    validate(o.limits, "limits");
+    return std::vector<MotionLimits>(n, o.limits);
+  }
+  if (o.bone_limits.size() != n)
+    throw InputError("", 0, "bone_limits",
+                     "one set of motion limits per bone of '" + skeleton.name + "' (" + std::to_string(n) + "), got " +
+                         std::to_string(o.bone_limits.size()));
+  for (std::size_t k = 0; k < n; ++k) validate(o.bone_limits[k], "bone_limits." + skeleton.bones()[k].name);
+  return o.bone_limits;
 }
 
 const Skeleton& checked(const std::shared_ptr<const Skeleton>& skeleton) {
@@ -58,6 +75,7 @@ struct ActorTracker::Impl {
   std::shared_ptr<const Skeleton> skeleton;
   TrackerOptions options;
   RadiusOptions radius;
+  std::vector<MotionLimits> limits;  // per bone
   JointRateEstimator estimator;
   double time = std::numeric_limits<double>::quiet_NaN();
   bool has_frame = false;
@@ -76,6 +94,7 @@ struct ActorTracker::Impl {
       : skeleton(std::move(s)),
         options(std::move(o)),
         radius(radiusOptions(options)),
+        limits(boneLimits(checked(skeleton), options)),
         estimator(options.estimator, coordinateEpsilons(checked(skeleton), options), options.max_window) {
     const Skeleton& sk = *skeleton;
     q.assign(sk.coordinateCount(), 0.0);
@@ -165,7 +184,7 @@ FrameStatus ActorTracker::push(double time, std::span<const double> q, const Eig
     const BoneVelocity& v = s.bone_velocities[k];
     s.speeds[k] = v.speed;
     s.angular[k] = v.angular;
-    s.capsules[k].radius = dynamicRadius(s.radius, s.surface_radii[k], v.speed, v.angular.norm());
+    s.capsules[k].radius = dynamicRadius(s.radius, s.surface_radii[k], v.speed, v.angular.norm(), s.limits[k]);
   }
   return FrameStatus::Accepted;
 }

@@ -1,5 +1,6 @@
 #include "hriprox/dynamic_radius.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -12,6 +13,7 @@ std::string_view toString(RadiusModel model) {
     case RadiusModel::Static: return "static";
     case RadiusModel::Paper: return "paper";
     case RadiusModel::Conservative: return "conservative";
+    case RadiusModel::Reachable: return "reachable";
   }
   return "?";
 }
@@ -20,6 +22,7 @@ bool parseRadiusModel(std::string_view text, RadiusModel& model) {
   if (text == "static") model = RadiusModel::Static;
   else if (text == "paper") model = RadiusModel::Paper;
   else if (text == "conservative") model = RadiusModel::Conservative;
+  else if (text == "reachable") model = RadiusModel::Reachable;
   else return false;
   return true;
 }
@@ -33,17 +36,37 @@ void validate(const RadiusOptions& options) {
     throw InputError("", 0, "max_acceleration", "a finite acceleration bound >= 0 m/s^2");
 }
 
-double radiusHorizon(const RadiusOptions& options) {
+void validate(const MotionLimits& l, std::string_view field) {
+  const std::string f(field);
+  if (!(l.max_speed > 0.0))  // NaN fails too; +infinity switches the bound off
+    throw InputError("", 0, f + ".max_speed", "a speed bound > 0 m/s (or .inf)");
+  if (!(l.max_acceleration >= 0.0))
+    throw InputError("", 0, f + ".max_acceleration", "an acceleration bound >= 0 m/s^2 (or .inf)");
+  if (std::isinf(l.max_speed) && std::isinf(l.max_acceleration))
+    throw InputError("", 0, f, "a finite max_speed or max_acceleration (with both infinite no radius is bounded)");
+  if (!(std::isfinite(l.position_noise) && l.position_noise >= 0.0))
+    throw InputError("", 0, f + ".position_noise", "a finite position noise bound >= 0 m");
+  if (!(std::isfinite(l.velocity_error) && l.velocity_error >= 0.0))
+    throw InputError("", 0, f + ".velocity_error", "a finite velocity error bound >= 0 m/s");
+}
+
+double radiusHorizon(const RadiusOptions& options, double age) {
   switch (options.model) {
     case RadiusModel::Static: return 0.0;
     case RadiusModel::Paper: return options.period;
     case RadiusModel::Conservative: return options.period + options.reaction_time;
+    case RadiusModel::Reachable: return options.period + options.reaction_time + age;
   }
   return options.period;
 }
 
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
                      double angular_speed) {
+  return dynamicRadius(options, surface_radius, link_speed, angular_speed, options.limits);
+}
+
+double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
+                     double angular_speed, const MotionLimits& limits, double age) {
   switch (options.model) {
     case RadiusModel::Static: return surface_radius;
     case RadiusModel::Paper: return surface_radius + link_speed * options.period;
@@ -51,6 +74,15 @@ double dynamicRadius(const RadiusOptions& options, double surface_radius, double
       const double t = options.period + options.reaction_time;
       return surface_radius + (link_speed + angular_speed * surface_radius) * t +
              0.5 * options.max_acceleration * t * t;
+    }
+    case RadiusModel::Reachable: {
+      const double t = radiusHorizon(options, age);
+      const double by_speed = limits.max_speed * t;
+      const double by_state = (link_speed + limits.velocity_error) * t +
+                              0.5 * limits.max_acceleration * t * t;
+      // At t = 0 an infinite bound times 0 is NaN: nothing moves in no time.
+      const double travel = t > 0.0 ? std::min(by_speed, by_state) : 0.0;
+      return surface_radius + limits.position_noise + travel;
     }
   }
   return surface_radius;

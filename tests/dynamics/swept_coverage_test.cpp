@@ -2,148 +2,133 @@
 // contain that link's real surface at every instant until the next sample? The human is the
 // Boxing_Toes capture (100 fps) mapped onto gypsy18; a tracker sees every m-th frame (monitor
 // period Δt = m × 10 ms) and inflates each bone's capsule for Δt; the 100 fps frames in
-// between are the truth. A capsule S lies inside a capsule C iff both ends of S's segment are
-// within r_C − r_S of C's segment (the distance to a segment is convex along S), so the
-// excursion of S outside C is max over S's two ends of dist(end, C's segment) + r_S − r_C.
-// The table (printed) counts (bone, interval) cases whose surface leaves the capsule at some
-// instant, and the largest excursion, for static radii, eq. 1 and the conservative radii.
+// between are the truth (hriprox::sweptCoverage). The table is printed; the figures the
+// README quotes are asserted at the precision it quotes them, and the reachable model must
+// hold every interval at 10, 20 and 50 ms.
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
 #include <vector>
 
-#include "hriprox/actor_tracker.hpp"
-#include "hriprox/angle_unwrap.hpp"
-#include "hriprox/forward_kinematics.hpp"
-#include "hriprox/segment_distance.hpp"
+#include "hriprox/io/motion_limits.hpp"
+#include "hriprox/swept_coverage.hpp"
 #include "support/boxing_capture.hpp"
 
 namespace {
 
 using namespace hriprox;
 
-struct Capture {
-  std::shared_ptr<const Skeleton> skeleton;
-  double dt = 0.0;
-  std::vector<std::vector<double>> frames;
-  std::vector<std::vector<Capsule>> surface;  // per frame, per bone: the true surface capsules
-};
-
-const Capture& capture() {
-  static const Capture c = [] {
-    Capture out;
+const Recording& recording() {
+  static const Recording r = [] {
     const io::MappedMotion& m = hriprox::testing::boxingToesOnGypsy18();
-    out.skeleton = std::make_shared<const Skeleton>(m.skeleton);
-    out.dt = m.frame_time;
-    const Skeleton& s = *out.skeleton;
-    std::vector<Eigen::Isometry3d> poses(s.nodes().size());
-    for (std::size_t k = 0; k < m.frame_count; ++k) {
-      const auto f = m.frame(k);
-      out.frames.emplace_back(f.begin(), f.end());
-      forwardKinematics(s, out.frames.back(), Eigen::Isometry3d::Identity(), poses);
-      out.surface.emplace_back(s.bones().size());
-      boneCapsules(s, poses, out.surface.back());
-    }
-    return out;
+    return Recording{std::make_shared<const Skeleton>(m.skeleton), m.frame_time, m.frames};
   }();
-  return c;
+  return r;
 }
 
-// How far capsule `inner` reaches outside capsule `outer` (m; <= 0 when contained).
-double excursion(const Capsule& inner, const Capsule& outer) {
-  const Segment core{outer.a, outer.b};
-  double reach = 0.0;
-  for (const Eigen::Vector3d& p : {inner.a, inner.b}) {
-    const double t = closestParameter(core, p);
-    reach = std::max(reach, (p - (outer.a + t * (outer.b - outer.a))).norm());
+const std::vector<MotionLimits>& humanLimits() {
+  static const std::vector<MotionLimits> l = io::limitsForBones(
+      io::readMotionLimits(std::string(HRIPROX_SOURCE_DIR) + "/models/limits/human.yaml"), *recording().skeleton);
+  return l;
+}
+
+enum class Variant { Static, Paper, Conservative, ConservativeA50, Reachable };
+const char* label(Variant v) {
+  switch (v) {
+    case Variant::Static: return "static";
+    case Variant::Paper: return "eq1";
+    case Variant::Conservative: return "conservative";
+    case Variant::ConservativeA50: return "conservative a<=50";
+    case Variant::Reachable: return "reachable";
   }
-  return reach + inner.radius - outer.radius;
+  return "?";
 }
 
-struct Coverage {
-  std::size_t cases = 0, escaped = 0;
-  double worst = 0.0;          // largest excursion, m
-  double p99 = 0.0;            // 99th percentile of the excursion (0 when contained), m
-  double worst_time = 0.0;     // s, the sample whose capsule was left by the most
-  std::string worst_bone;
-  double mean_inflation = 0.0;  // mean r_dynamic − r_surface, m
-  double rate() const { return cases ? static_cast<double>(escaped) / static_cast<double>(cases) : 0.0; }
-};
-
-Coverage measure(int every, RadiusModel model, RateEstimator estimator, double max_acceleration = 0.0) {
-  const Capture& c = capture();
+CoverageStats measure(int every, Variant v, RateEstimator estimator) {
   TrackerOptions o;
-  o.period = every * c.dt;
-  o.radius = model;
   o.estimator = estimator;
-  o.max_acceleration = max_acceleration;
-  std::vector<double> excursions;
-  ActorTracker tracker(c.skeleton, o);
-  Coverage cov;
-  double inflation = 0.0;
-  const std::size_t step = static_cast<std::size_t>(every);
-  for (std::size_t k = 0; k + step < c.frames.size(); k += step) {
-    const FrameStatus status = tracker.push(static_cast<double>(k) * c.dt, c.frames[k], Eigen::Isometry3d::Identity());
-    EXPECT_EQ(status, FrameStatus::Accepted) << k;
-    if (k < 2 * step) continue;  // the estimators' first frames
-    const std::span<const Capsule> dynamic = tracker.capsules();
-    for (std::size_t b = 0; b < dynamic.size(); ++b) {
-      double worst = -1.0;
-      for (std::size_t j = k + 1; j <= k + step; ++j) worst = std::max(worst, excursion(c.surface[j][b], dynamic[b]));
-      ++cov.cases;
-      if (worst > 1e-12) ++cov.escaped;
-      excursions.push_back(std::max(worst, 0.0));
-      if (worst > cov.worst) {
-        cov.worst = worst;
-        cov.worst_time = static_cast<double>(k) * c.dt;
-        cov.worst_bone = c.skeleton->bones()[b].name;
-      }
-      inflation += dynamic[b].radius - tracker.surfaceRadii()[b];
-    }
-  }
-  cov.mean_inflation = inflation / static_cast<double>(cov.cases);
-  const auto at = excursions.begin() + static_cast<std::ptrdiff_t>(0.99 * static_cast<double>(excursions.size()));
-  std::nth_element(excursions.begin(), at, excursions.end());
-  cov.p99 = *at;
-  return cov;
+  o.radius = v == Variant::Static ? RadiusModel::Static
+             : v == Variant::Paper ? RadiusModel::Paper
+             : v == Variant::Reachable ? RadiusModel::Reachable
+                                       : RadiusModel::Conservative;
+  // a_max for the conservative radius with an acceleration bound: a boxer's fists.
+  if (v == Variant::ConservativeA50) o.max_acceleration = 50.0;
+  if (v == Variant::Reachable) o.bone_limits = humanLimits();
+  return sweptCoverage(recording(), static_cast<std::size_t>(every), o);
+}
+
+void print(int every, RateEstimator estimator, Variant v, const CoverageStats& c) {
+  std::printf("%3d ms %-18s %-19s %6zu %9.2f %8.2f %9.2f %8.2f mm  %s %.2f s\n", every * 10,
+              std::string(toString(estimator)).c_str(), label(v), c.intervals, c.escapedPercent(), 1e3 * c.excursion_p99,
+              1e3 * c.excursion_max, 1e3 * c.inflation_mean, c.worst_bone.c_str(), c.worst_time);
 }
 
 TEST(SweptCoverage, DynamicRadiiOnRealMotion) {
   if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
-  // a_max for the conservative radius with an acceleration bound: a boxer's fists.
-  constexpr double kAcceleration = 50.0;  // m/s²
   std::printf("Boxing_Toes on gypsy18: (bone, interval) cases whose surface leaves the capsule of the last sample\n");
-  std::printf("%-7s %-18s %-17s %7s %10s %9s %10s %11s  %s\n", "period", "estimator", "radius", "cases", "escaped %",
-              "p99 (mm)", "worst (mm)", "inflation", "worst at");
+  std::printf("period estimator          radius               cases escaped%% p99(mm) worst(mm) inflation  worst at\n");
   for (const int every : {1, 5}) {
     for (const RateEstimator estimator : {RateEstimator::AdaptiveWindow, RateEstimator::FiniteDifference}) {
-      std::vector<Coverage> by_model;
-      for (const int variant : {0, 1, 2, 3}) {
-        const RadiusModel model = variant == 0 ? RadiusModel::Static
-                                  : variant == 1 ? RadiusModel::Paper
-                                                 : RadiusModel::Conservative;
-        const Coverage cov = measure(every, model, estimator, variant == 3 ? kAcceleration : 0.0);
-        const std::string label = std::string(toString(model)) + (variant == 3 ? " a<=50" : "");
-        std::printf("%-7s %-18s %-17s %7zu %10.2f %9.2f %10.2f %8.2f mm  %s %.2f s\n",
-                    (std::to_string(every * 10) + " ms").c_str(), std::string(toString(estimator)).c_str(),
-                    label.c_str(), cov.cases, 100.0 * cov.rate(), 1e3 * cov.p99, 1e3 * cov.worst,
-                    1e3 * cov.mean_inflation, cov.worst_bone.c_str(), cov.worst_time);
-        by_model.push_back(cov);
+      std::vector<CoverageStats> by;
+      for (const Variant v : {Variant::Static, Variant::Paper, Variant::Conservative, Variant::ConservativeA50}) {
+        by.push_back(measure(every, v, estimator));
+        print(every, estimator, v, by.back());
       }
       SCOPED_TRACE(std::to_string(every * 10) + " ms, " + std::string(toString(estimator)));
       // The human moves: static capsules are left in most intervals.
-      EXPECT_GT(by_model[0].rate(), 0.5);
-      EXPECT_EQ(by_model[0].mean_inflation, 0.0);
+      EXPECT_GT(by[0].escapedPercent(), 50.0);
+      EXPECT_EQ(by[0].inflation_mean, 0.0);
       // Each added term covers more cases and bounds the excursion more tightly.
-      for (std::size_t v = 1; v < by_model.size(); ++v) {
-        EXPECT_LT(by_model[v].rate(), by_model[v - 1].rate()) << v;
-        EXPECT_LE(by_model[v].p99, by_model[v - 1].p99) << v;
-        EXPECT_LE(by_model[v].worst, by_model[v - 1].worst) << v;
+      for (std::size_t v = 1; v < by.size(); ++v) {
+        EXPECT_LT(by[v].escaped, by[v - 1].escaped) << v;
+        EXPECT_LE(by[v].excursion_p99, by[v - 1].excursion_p99) << v;
+        EXPECT_LE(by[v].excursion_max, by[v - 1].excursion_max) << v;
       }
     }
+  }
+}
+
+// The README's swept-coverage table (adaptive-window rates), at the precision it quotes.
+TEST(SweptCoverage, ReadmeFigures) {
+  if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
+  struct Row {
+    int every;
+    Variant v;
+    double escaped_pct, p99_mm, inflation_mm;  // README: percent to 0.1 (0.01 below 1 %), mm to 0.1
+  };
+  const Row rows[] = {
+      {1, Variant::Static, 100.0, 35.4, 0.0},       {1, Variant::Paper, 42.3, 9.0, 7.5},
+      {1, Variant::Conservative, 20.7, 6.7, 9.3},   {1, Variant::ConservativeA50, 3.9, 4.2, 11.8},
+      {1, Variant::Reachable, 0.0, 0.0, 77.3},      {2, Variant::Paper, 42.4, 13.4, 14.5},
+      {2, Variant::Reachable, 0.0, 0.0, 150.7},     {5, Variant::Static, 100.0, 156.3, 0.0},
+      {5, Variant::Paper, 43.4, 48.8, 35.1},        {5, Variant::Conservative, 24.3, 37.3, 43.1},
+      {5, Variant::ConservativeA50, 0.35, 0.0, 105.6}, {5, Variant::Reachable, 0.0, 0.0, 370.7},
+  };
+  for (const Row& row : rows) {
+    const CoverageStats c = measure(row.every, row.v, RateEstimator::AdaptiveWindow);
+    print(row.every, RateEstimator::AdaptiveWindow, row.v, c);
+    SCOPED_TRACE(std::to_string(row.every * 10) + " ms " + label(row.v));
+    const double pct_tol = row.escaped_pct < 1.0 ? 0.005 : 0.05;
+    EXPECT_NEAR(c.escapedPercent(), row.escaped_pct, pct_tol);
+    EXPECT_NEAR(1e3 * c.excursion_p99, row.p99_mm, 0.05);
+    EXPECT_NEAR(1e3 * c.inflation_mean, row.inflation_mm, 0.05);
+  }
+}
+
+// The goal of the reachable model: no interval escapes on the shipped capture at 10, 20 and
+// 50 ms; its cost is the inflation, printed and compared with eq. 1's.
+TEST(SweptCoverage, ReachableHoldsEveryInterval) {
+  if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
+  for (const int every : {1, 2, 5}) {
+    const CoverageStats r = measure(every, Variant::Reachable, RateEstimator::AdaptiveWindow);
+    const CoverageStats p = measure(every, Variant::Paper, RateEstimator::AdaptiveWindow);
+    print(every, RateEstimator::AdaptiveWindow, Variant::Reachable, r);
+    EXPECT_EQ(r.escaped, 0u) << every * 10 << " ms: " << r.worst_bone << " at " << r.worst_time << " s by "
+                             << r.excursion_max << " m";
+    EXPECT_EQ(r.excursion_max, 0.0);
+    EXPECT_GT(r.inflation_mean, p.inflation_mean);  // the price
   }
 }
 

@@ -7,10 +7,9 @@
 #include <memory>
 
 #include "command.hpp"
+#include "motion_input.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
-#include "hriprox/io/bvh.hpp"
-#include "hriprox/io/bvh_mapping.hpp"
 #include "hriprox/io/csv.hpp"
 #include "hriprox/io/model_file.hpp"
 
@@ -72,57 +71,21 @@ Motion readJointsCsv(Skeleton skeleton, const std::string& path) {
   return m;
 }
 
-void warnExtra(const std::string& path, const io::BvhMotion& b) {
-  if (b.extra_frame_lines > 0)
-    std::cerr << "warning: " << path << ": " << b.extra_frame_lines << " frame line(s) after the declared " << b.frame_count
-              << " frames were not read\n";
-}
-
 void runPoses(const PosesArgs& args) {
-  io::LoadOptions options;
-  for (const std::string& p : args.packages) {
-    const std::size_t eq = p.find('=');
-    if (eq == std::string::npos || eq == 0 || eq + 1 == p.size()) throw InputError("", 0, "--package", "NAME=DIR, got '" + p + "'");
-    options.packages.emplace_back(p.substr(0, eq), p.substr(eq + 1));
-  }
-  options.package_paths = args.package_paths;
-  if (!(std::isfinite(args.scale) && args.scale > 0)) throw InputError("", 0, "--scale", "a length scale > 0 (metres per BVH unit)");
-  options.bvh_scale = args.scale;
+  MotionArgs margs{args.source, args.bvh, args.map, args.lengths, args.scale, args.packages, args.package_paths};
   if (!args.bvh.empty() && !args.joints.empty()) throw InputError("", 0, "--joints", "either --bvh or --joints, not both");
-  if (!args.map.empty() && args.bvh.empty()) throw InputError("", 0, "--map", "--map only together with --bvh");
-  if (args.lengths != "bvh" && args.lengths != "model") throw InputError("", 0, "--lengths", "bvh or model, got '" + args.lengths + "'");
-
   Motion m;
-  const io::SourceKind kind = io::sourceKind(args.source);
-  if (kind == io::SourceKind::Bvh && args.joints.empty()) {
-    if (!args.bvh.empty()) throw InputError("", 0, "--bvh", "a model file or URDF as SOURCE when --bvh is given");
-    io::BvhMotion b = io::readBvh(args.source, args.scale, options.default_surface_radius);
-    warnExtra(args.source, b);
-    m.skeleton = std::move(b.skeleton);
-    m.frames = std::move(b.frames);
-    for (std::size_t f = 0; f < b.frame_count; ++f) m.times.push_back(static_cast<double>(f) * b.frame_time);
-  } else if (!args.bvh.empty()) {
-    const Skeleton model = io::loadSkeleton(args.source, options);
-    const io::BvhMotion b = io::readBvh(args.bvh, args.scale, options.default_surface_radius);
-    warnExtra(args.bvh, b);
-    io::BvhMapping map;
-    if (!args.map.empty()) {
-      map = io::readBvhMapping(args.map);
-    } else {
-      // Without a map the model's node names are the BVH's joint names.
-      map.source = "(same names)";
-      for (const Node& n : model.nodes()) map.joints.emplace_back(n.name, n.name);
-    }
-    io::MappingOptions mo;
-    mo.lengths = args.lengths == "model" ? io::SegmentLengths::Model : io::SegmentLengths::Bvh;
-    io::MappedMotion mm = io::mapBvhToModel(b, model, map, mo);
-    m.skeleton = std::move(mm.skeleton);
-    m.frames = std::move(mm.frames);
-    for (std::size_t f = 0; f < mm.frame_count; ++f) m.times.push_back(static_cast<double>(f) * mm.frame_time);
-  } else if (!args.joints.empty()) {
-    m = readJointsCsv(io::loadSkeleton(args.source, options), args.joints);
+  if (!args.joints.empty()) {
+    if (!args.map.empty()) throw InputError("", 0, "--map", "--map only together with --bvh");
+    m = readJointsCsv(io::loadSkeleton(args.source, loadOptions(margs)), args.joints);
+  } else if (!args.bvh.empty() || io::sourceKind(args.source) == io::SourceKind::Bvh) {
+    CapturedMotion c = readCapturedMotion(margs);
+    m.skeleton = std::move(c.skeleton);
+    m.frames = std::move(c.frames);
+    for (std::size_t f = 0; f < c.frame_count; ++f) m.times.push_back(static_cast<double>(f) * c.frame_time);
   } else {
-    m.skeleton = io::loadSkeleton(args.source, options);
+    if (!args.map.empty()) throw InputError("", 0, "--map", "--map only together with --bvh");
+    m.skeleton = io::loadSkeleton(args.source, loadOptions(margs));
     m.frames.assign(m.skeleton.coordinateCount(), 0.0);  // one frame: the zero pose
     m.times.push_back(0.0);
   }

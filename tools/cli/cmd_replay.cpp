@@ -8,6 +8,8 @@
 
 #include "command.hpp"
 #include "hriprox/backends.hpp"
+#include "hriprox/error.hpp"
+#include "hriprox/io/motion_limits.hpp"
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/io/scenario_output.hpp"
 #include "replay_support.hpp"
@@ -22,7 +24,27 @@ struct ReplayArgs {
   std::string out = "out/replay";
   bool no_plots = false;
   bool separation = false;
+  std::string radius;
+  std::string motion_limits;
 };
+
+// The scenario with every human's radius model replaced (reachable: limits from `limits`, by
+// default models/limits/human.yaml).
+std::shared_ptr<const scenario::Scenario> withHumanRadius(std::shared_ptr<const scenario::Scenario> sc,
+                                                          const std::string& radius, const std::string& limits) {
+  auto with = std::make_shared<scenario::Scenario>(*sc);
+  RadiusModel model = RadiusModel::Paper;
+  if (!radius.empty() && !parseRadiusModel(radius == "eq1" ? "paper" : radius, model))
+    throw InputError("", 0, "--radius", "static, paper (or eq1), conservative or reachable, got '" + radius + "'");
+  const std::string file = limits.empty() ? sourceDir() + "/models/limits/human.yaml" : limits;
+  for (scenario::ActorSpec& a : with->actors) {
+    if (a.kind != scenario::ActorKind::Human) continue;
+    if (!radius.empty()) a.tracker.radius = model;
+    if (a.tracker.radius == RadiusModel::Reachable && (a.tracker.bone_limits.empty() || !limits.empty()))
+      a.tracker.bone_limits = io::limitsForBones(io::readMotionLimits(file), *a.skeleton);
+  }
+  return with;
+}
 
 void runReplayCommand(const ReplayArgs& args) {
   std::shared_ptr<const scenario::Scenario> sc = io::readScenario(args.scenario);
@@ -31,6 +53,7 @@ void runReplayCommand(const ReplayArgs& args) {
     with->monitor.separation = SpeedSeparation{};
     sc = with;
   }
+  if (!args.radius.empty() || !args.motion_limits.empty()) sc = withHumanRadius(sc, args.radius, args.motion_limits);
   if (sc->monitor.separation) {
     const SpeedSeparation& p = *sc->monitor.separation;
     std::printf("speed and separation (ISO/TS 15066): S_p = %g m/s x (%g + %g) s + v_r x (%g + %g/2) s + %g m + %g m\n",
@@ -78,6 +101,10 @@ const bool registered = registerCommand(
       sub.add_flag("--separation", args->separation,
                    "Stop at the ISO/TS 15066 protective separation distance for the robot's speed instead of the "
                    "fixed threshold (the scenario's monitor.separation, else v_h 1.6 m/s, T_r 0.1 s, T_s 0.3 s)");
+      sub.add_option("--radius", args->radius,
+                     "Radius model of every human: static, eq1 (paper), conservative, reachable (overrides the scenario)");
+      sub.add_option("--motion-limits", args->motion_limits,
+                     "Motion limits for reachable (YAML; default models/limits/human.yaml)");
       sub.footer(
           "Writes into the output directory:\n"
           "  frames.csv    one row per frame: time, min_distance (m), link_a, link_b, state (RUN/STOP),\n"

@@ -31,6 +31,9 @@ struct TrackerOptions {
   RadiusModel radius = RadiusModel::Paper;
   double reaction_time = 0.0;  // Conservative: extra horizon added to Δt (s)
   double max_acceleration = 0.0;  // Conservative: bound on |a| (m/s²), adds ½·a·T²
+  // Reachable: the limits of every bone (in bone order), or empty for `limits` on all bones.
+  MotionLimits limits;
+  std::vector<MotionLimits> bone_limits;
   // Angular coordinates are unwrapped before estimation (±π wraps, 2π jumps, and the twin
   // representation of Euler triples: see angle_unwrap.hpp). Off only to study raw input.
   bool unwrap_angles = true;

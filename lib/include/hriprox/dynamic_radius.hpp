@@ -16,10 +16,15 @@
 //    over the whole horizon T. Containment alone needs only the |v| and a_max terms; the
 //    |ω|·r_surface term is what makes r − r_surface a bound on each point's travel, the
 //    quantity a speed-and-separation argument adds up.
-// None of them covers velocity estimation error: that is the estimators' ε and the safety
-// threshold's business.
+//  * Reachable: r = r_surface + e_p + min(v_max·T, (|v| + e_v)·T + ½·a_max·T²),
+//    T = Δt + reaction time + data age, with per-bone MotionLimits. The one model that also
+//    covers measurement and estimation error, under limits the user vouches for; see
+//    MotionLimits for why each term is an upper bound on its own.
+// The first three do not cover velocity estimation error: that is the estimators' ε and the
+// safety threshold's business.
 #pragma once
 
+#include <limits>
 #include <string_view>
 
 namespace hriprox {
@@ -28,29 +33,60 @@ enum class RadiusModel {
   Static,        // r = r_surface (no motion term; for comparison)
   Paper,         // eq. 1: r = r_surface + |v|·Δt, |v| the larger end speed of the link
   Conservative,  // eq. 1 + |ω|·r_surface·T (+ reaction-time horizon and acceleration bound)
+  Reachable,     // the tighter of two upper bounds on the link's travel (MotionLimits)
 };
 
 std::string_view toString(RadiusModel model);
-// Accepts "static", "paper", "conservative"; returns false on anything else.
+// Accepts "static", "paper", "conservative", "reachable"; returns false on anything else.
 bool parseRadiusModel(std::string_view text, RadiusModel& model);
+
+// What the Reachable model assumes of one bone (SI units). A rigid link's real surface lies in
+// its surface capsule, which moves with the link; a capsule whose segment ends each move by at
+// most D lies inside the first one inflated by D (every segment point is an affine mix of the
+// ends). So bounding the travel D of the two segment ends over the horizon T bounds the whole
+// surface. The radius uses the tighter of two bounds on D; each holds on its own, so their
+// minimum does too:
+//  * speed limit: each segment end moves at most max_speed at every instant, so D ≤ max_speed·T;
+//  * measured state: the estimated end speeds are at most |v| (the larger one); the real ones
+//    exceed them by at most velocity_error and grow by at most max_acceleration·τ, so
+//    D ≤ (|v| + velocity_error)·T + ½·max_acceleration·T².
+// position_noise bounds how far the measured segment lies from the real one at the sample, so
+// the real surface is within r_surface + position_noise of the measured segment. Infinity
+// switches a bound off (at least one of max_speed and max_acceleration must be finite).
+struct MotionLimits {
+  double max_speed = std::numeric_limits<double>::infinity();         // m/s, > 0
+  double max_acceleration = std::numeric_limits<double>::infinity();  // m/s², ≥ 0
+  double position_noise = 0.0;                                        // m, ≥ 0
+  double velocity_error = 0.0;                                        // m/s, ≥ 0
+};
 
 struct RadiusOptions {
   RadiusModel model = RadiusModel::Paper;
   double period = 0.01;           // sampling period Δt (s), > 0
-  double reaction_time = 0.0;     // Conservative: horizon added to Δt (s), ≥ 0
+  // Conservative and Reachable: horizon added to Δt (s), ≥ 0: the system's latency and, with
+  // speed and separation monitoring, the robot's stopping time.
+  double reaction_time = 0.0;
   double max_acceleration = 0.0;  // Conservative: bound on every link point's |a| (m/s²), ≥ 0
+  MotionLimits limits;            // Reachable: the limits of a bone that has none of its own
 };
 
-// Throws InputError naming the field when a value is not finite or out of range.
+// Throws InputError naming the field when a value is not finite or out of range. The limits
+// are checked by their user (validate(MotionLimits)), which may have per-bone ones instead.
 void validate(const RadiusOptions& options);
+// Throws InputError naming `field` when a limit is out of range (see MotionLimits).
+void validate(const MotionLimits& limits, std::string_view field = "limits");
 
 // The prediction horizon T of a model: 0 for Static, Δt for Paper, Δt + reaction time for
-// Conservative (s).
-double radiusHorizon(const RadiusOptions& options);
+// Conservative and Reachable (s), plus `age` (s), the age of the data at the decision, for
+// Reachable.
+double radiusHorizon(const RadiusOptions& options, double age = 0.0);
 
 // The dynamic radius (m) of a link of surface radius r_surface (m) whose larger end speed is
-// `link_speed` (m/s) and whose angular speed is `angular_speed` (rad/s).
+// `link_speed` (m/s) and whose angular speed is `angular_speed` (rad/s). Reachable uses
+// `limits` (the bone's own; defaults to options.limits) and the data `age` (s, ≥ 0).
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
                      double angular_speed);
+double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
+                     double angular_speed, const MotionLimits& limits, double age = 0.0);
 
 }  // namespace hriprox

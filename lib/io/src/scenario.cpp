@@ -14,6 +14,7 @@
 #include "hriprox/io/csv.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/rate_estimator.hpp"
+#include "hriprox/io/motion_limits.hpp"
 #include "yaml_fields.hpp"
 
 namespace hriprox::io {
@@ -270,9 +271,9 @@ scenario::RootPath readPath(const Context& cx, const Fields& a) {
   return scenario::RootPath(std::move(points));
 }
 
-void readTracker(const Context& cx, const Fields& a, TrackerOptions& t) {
+void readTracker(const Context& cx, const Fields& a, const Skeleton& skeleton, TrackerOptions& t) {
   Fields f = fieldsOf(cx, a.raw("tracker"), a.keyPath("tracker"));
-  f.allowOnly({"estimator", "epsilon", "max_window", "radius", "reaction_time", "max_acceleration"});
+  f.allowOnly({"estimator", "epsilon", "max_window", "radius", "reaction_time", "max_acceleration", "motion_limits"});
   if (f.has("estimator")) {
     const std::string e = f.string("estimator");
     if (!parseRateEstimator(e, t.estimator))
@@ -284,10 +285,15 @@ void readTracker(const Context& cx, const Fields& a, TrackerOptions& t) {
   if (f.has("radius")) {
     const std::string r = f.string("radius");
     if (!parseRadiusModel(r, t.radius))
-      f.fail(f.keyPath("radius"), f.lineOfKey("radius"), "static, paper or conservative, got '" + r + "'");
+      f.fail(f.keyPath("radius"), f.lineOfKey("radius"), "static, paper, conservative or reachable, got '" + r + "'");
   }
   t.reaction_time = nonNegative(f, "reaction_time", t.reaction_time);
   t.max_acceleration = nonNegative(f, "max_acceleration", t.max_acceleration);
+  // The reachable model's per-bone limits (models/limits/*.yaml), relative to the scenario.
+  if (f.has("motion_limits")) t.bone_limits = limitsForBones(readMotionLimits(cx.resolve(f.string("motion_limits"))), skeleton);
+  if (t.radius == RadiusModel::Reachable && t.bone_limits.empty())
+    f.fail(f.keyPath("radius"), f.lineOfKey("radius"),
+           "'motion_limits: FILE' beside 'radius: reachable' (the bounds it relies on, e.g. models/limits/human.yaml)");
 }
 
 ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index) {
@@ -352,7 +358,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
     skeleton = std::move(sk);
   }
   spec.skeleton = skeleton;
-  if (a.has("tracker")) readTracker(cx, a, spec.tracker);
+  if (a.has("tracker")) readTracker(cx, a, *skeleton, spec.tracker);
   if (a.has("noise")) {
     Fields n = fieldsOf(cx, a.raw("noise"), a.keyPath("noise"));
     n.allowOnly({"angular", "linear", "seed"});

@@ -1,0 +1,160 @@
+// `hriprox coverage` end to end: the JSON it writes (equal to the library's figures), the
+// missed-contact columns with --scenario, --observed, the unit warning for a capture read at
+// the wrong scale, and exit 2 with a message for bad options.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+#include <string>
+
+#include "hriprox/io/motion_limits.hpp"
+#include "hriprox/swept_coverage.hpp"
+#include "support/boxing_capture.hpp"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace hriprox;
+
+const std::string kBinary = std::string(HRIPROX_BINARY_DIR) + "/tools/hriprox";
+const std::string kSource = HRIPROX_SOURCE_DIR;
+
+struct CommandRun {
+  int status = -1;
+  std::string output;
+};
+
+CommandRun runCli(const std::string& args) {
+  CommandRun r;
+  FILE* pipe = popen(("'" + kBinary + "' " + args + " 2>&1").c_str(), "r");
+  if (!pipe) return r;
+  char buf[4096];
+  std::size_t n;
+  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
+  const int status = pclose(pipe);
+  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return r;
+}
+
+class CoverageCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!fs::exists(kBinary)) GTEST_SKIP() << "hriprox not built at " << kBinary;
+    if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
+    dir_ = fs::temp_directory_path() / ("hriprox_coverage_" + std::to_string(getpid()) + "_" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string human() const {
+    return "'" + kSource + "/models/human/gypsy18.yaml' --bvh '" + hriprox::testing::kBoxingToesBvh + "' --map '" +
+           kSource + "/models/bvh/boxing_toes.yaml'";
+  }
+  fs::path dir_;
+};
+
+TEST_F(CoverageCli, JsonEqualsTheLibrary) {
+  const fs::path json = dir_ / "coverage.json";
+  const CommandRun r = runCli("coverage " + human() + " --period 0.01,0.05 --radius eq1,reachable --json '" + json.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["modes"].size(), 4u);
+  const io::MappedMotion& m = hriprox::testing::boxingToesOnGypsy18();
+  const Recording rec{std::make_shared<const Skeleton>(m.skeleton), m.frame_time, m.frames};
+  const auto limits = io::limitsForBones(io::readMotionLimits(kSource + "/models/limits/human.yaml"), m.skeleton);
+  std::size_t k = 0;
+  for (const double period : {0.01, 0.05}) {
+    for (const RadiusModel model : {RadiusModel::Paper, RadiusModel::Reachable}) {
+      const nlohmann::json& row = j["modes"][k++];
+      TrackerOptions o;
+      o.radius = model;
+      o.bone_limits = limits;
+      const CoverageStats c = sweptCoverage(rec, static_cast<std::size_t>(std::lround(period / 0.01)), o);
+      EXPECT_EQ(row["mode"], model == RadiusModel::Paper ? "eq1" : "reachable");
+      EXPECT_DOUBLE_EQ(row["period_s"].get<double>(), period);
+      EXPECT_EQ(row["intervals"].get<std::size_t>(), c.intervals);
+      EXPECT_EQ(row["escaped"].get<std::size_t>(), c.escaped);
+      EXPECT_DOUBLE_EQ(row["escaped_pct"].get<double>(), c.escapedPercent());
+      EXPECT_DOUBLE_EQ(row["excursion_p99_m"].get<double>(), c.excursion_p99);
+      EXPECT_DOUBLE_EQ(row["excursion_max_m"].get<double>(), c.excursion_max);
+      EXPECT_DOUBLE_EQ(row["inflation_mean_m"].get<double>(), c.inflation_mean);
+      EXPECT_TRUE(row["missed_instants"].is_null());
+      EXPECT_TRUE(row["stop_time_s"].is_null());
+    }
+  }
+}
+
+TEST_F(CoverageCli, ScenarioAddsMissedContacts) {
+  const fs::path json = dir_ / "coverage.json";
+  const CommandRun r = runCli("coverage " + human() + " --period 0.05 --radius reachable --scenario '" + kSource +
+                              "/models/scenarios/assembly.yaml' --json '" + json.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(json);
+  const nlohmann::json row = nlohmann::json::parse(in)["modes"][0];
+  EXPECT_EQ(row["missed_instants"].get<std::size_t>(), 0u);
+  EXPECT_GT(row["stop_time_s"].get<double>(), 0.0);
+}
+
+TEST_F(CoverageCli, ObservedMotion) {
+  const CommandRun r = runCli("coverage " + human() + " --observed");
+  ASSERT_EQ(r.status, 0) << r.output;
+  // The table the shipped limits cite (models/limits/human.yaml): the left hand's 8.52 m/s.
+  EXPECT_NE(r.output.find("left_hand                      8.52"), std::string::npos) << r.output;
+}
+
+TEST_F(CoverageCli, WarnsAboutAnImplausibleHeight) {
+  // Boxing_Toes is in centimetres: read as millimetres the boxer is 17 cm tall.
+  const CommandRun r = runCli("coverage '" + hriprox::testing::kBoxingToesBvh + "' --scale 0.001 --observed");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("m tall at --scale 0.001"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("likely scale is --scale 0.01"), std::string::npos) << r.output;
+  const CommandRun ok = runCli("coverage '" + hriprox::testing::kBoxingToesBvh + "' --observed");
+  EXPECT_EQ(ok.output.find("m tall"), std::string::npos) << ok.output;
+}
+
+// `hriprox replay --radius reachable` inflates every human bone by at least its speed bound × Δt.
+TEST_F(CoverageCli, ReplayTakesTheRadiusModel) {
+  const std::string scenario = "'" + kSource + "/models/scenarios/crossing.yaml'";
+  const CommandRun r = runCli("replay " + scenario + " --no-plots --radius reachable --out '" + (dir_ / "r").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  std::ifstream in(dir_ / "r" / "frames.csv");
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  std::getline(in, row);  // the second frame
+  std::vector<std::string> names, values;
+  for (std::stringstream h(header); h.good();) names.emplace_back(), std::getline(h, names.back(), ',');
+  for (std::stringstream v(row); v.good();) values.emplace_back(), std::getline(v, values.back(), ',');
+  ASSERT_EQ(names.size(), values.size());
+  bool seen = false;
+  for (std::size_t c = 0; c < names.size(); ++c) {
+    if (names[c] != "human/left_hand") continue;
+    seen = true;
+    // gypsy18's hand: surface 0.048 m + 4 mm noise + 11 m/s (models/limits/human.yaml) × the
+    // crossing scenario's 0.05 s (the speed limit alone: the measured-state bound is off).
+    EXPECT_NEAR(std::stod(values[c]), 0.048 + 0.004 + 11.0 * 0.05, 1e-6) << row;
+  }
+  EXPECT_TRUE(seen) << header;
+  EXPECT_EQ(runCli("replay " + scenario + " --no-plots --radius hinge --out '" + (dir_ / "x").string() + "'").status, 2);
+}
+
+TEST_F(CoverageCli, BadOptionsExitTwo) {
+  for (const std::string& args : {std::string(" --period 0.015 --radius eq1"), std::string(" --period 0.05 --radius hinge"),
+                                  std::string(" --radius eq1"), std::string(" --period 0.05"),
+                                  std::string(" --period -1 --radius eq1"),
+                                  " --period 0.05 --radius reachable --limits '" + (dir_ / "none.yaml").string() + "'"}) {
+    const CommandRun r = runCli("coverage " + human() + args);
+    EXPECT_EQ(r.status, 2) << args << "\n" << r.output;
+    EXPECT_NE(r.output.find("error: "), std::string::npos) << r.output;
+  }
+}
+
+}  // namespace

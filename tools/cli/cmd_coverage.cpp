@@ -1,0 +1,251 @@
+// `hriprox coverage`: how well each radius model's dynamic capsules hold a real motion between
+// monitor samples (the capture at its full rate is the truth), and with --scenario how many
+// instants of real closeness the monitor misses and how long it stops.
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "command.hpp"
+#include "hriprox/backends.hpp"
+#include "hriprox/error.hpp"
+#include "hriprox/io/motion_limits.hpp"
+#include "hriprox/io/scenario.hpp"
+#include "hriprox/scenario/missed_contacts.hpp"
+#include "hriprox/swept_coverage.hpp"
+#include "motion_input.hpp"
+
+namespace hriprox::cli {
+namespace {
+
+struct CoverageArgs {
+  MotionArgs motion;
+  std::string periods;
+  std::string radii;
+  std::string limits;
+  std::string estimator = "adaptive_window";
+  double reaction_time = 0.0;
+  double max_acceleration = 0.0;
+  std::string scenario;
+  std::string backend = "analytic";
+  std::string json;
+  bool observed = false;
+};
+
+std::vector<std::string> splitList(const std::string& text) {
+  std::vector<std::string> out;
+  std::stringstream in(text);
+  for (std::string item; std::getline(in, item, ',');)
+    if (!item.empty()) out.push_back(item);
+  return out;
+}
+
+std::vector<double> parsePeriods(const std::string& text) {
+  std::vector<double> out;
+  for (const std::string& p : splitList(text)) {
+    std::size_t used = 0;
+    double v = 0.0;
+    try {
+      v = std::stod(p, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used != p.size() || !(std::isfinite(v) && v > 0.0))
+      throw InputError("", 0, "--period", "a comma-separated list of periods > 0 s, got '" + p + "'");
+    out.push_back(v);
+  }
+  if (out.empty()) throw InputError("", 0, "--period", "at least one period (s)");
+  return out;
+}
+
+std::vector<RadiusModel> parseRadii(const std::string& text) {
+  std::vector<RadiusModel> out;
+  for (const std::string& r : splitList(text)) {
+    RadiusModel m{};
+    if (!parseRadiusModel(r == "eq1" ? "paper" : r, m))
+      throw InputError("", 0, "--radius", "static, paper (or eq1), conservative or reachable, got '" + r + "'");
+    out.push_back(m);
+  }
+  if (out.empty()) throw InputError("", 0, "--radius", "at least one radius model");
+  return out;
+}
+
+// The sample step of a monitor period on the capture's frames.
+std::size_t sampleStep(double period, double frame_time) {
+  const double ratio = period / frame_time;
+  const double every = std::round(ratio);
+  if (every < 1.0 || std::abs(ratio - every) > 1e-6 * ratio)
+    throw InputError("", 0, "--period",
+                     "a whole multiple of the capture's frame time " + std::to_string(frame_time) + " s, got " + std::to_string(period));
+  return static_cast<std::size_t>(every);
+}
+
+std::function<void(std::size_t, std::size_t)> progressBar(const std::string& label) {
+  if (isatty(STDERR_FILENO) == 0) return {};
+  return [label, last = -1](std::size_t done, std::size_t total) mutable {
+    const int percent = static_cast<int>(100 * done / (total ? total : 1));
+    if (percent == last) return;
+    last = percent;
+    const int width = 30, filled = percent * width / 100;
+    std::cerr << '\r' << label << " [" << std::string(static_cast<std::size_t>(filled), '#')
+              << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << percent << "%"
+              << (done == total ? "\r\033[K" : "") << std::flush;
+  };
+}
+
+std::string modeName(RadiusModel m) { return m == RadiusModel::Paper ? "eq1" : std::string(toString(m)); }
+
+void printObserved(const std::string& source, const Recording& rec) {
+  const ObservedMotion o = observedMotion(rec);
+  std::printf("%s: fastest segment end between two frames and largest acceleration (second differences) per bone, at %g s\n",
+              source.c_str(), rec.frame_time);
+  std::printf("%-20s %14s %18s\n", "bone", "speed (m/s)", "accel. (m/s^2)");
+  for (std::size_t b = 0; b < o.max_speed.size(); ++b)
+    std::printf("%-20s %14.2f %18.1f\n", rec.skeleton->bones()[b].name.c_str(), o.max_speed[b], o.max_acceleration[b]);
+}
+
+void runCoverage(const CoverageArgs& args) {
+  if (args.observed) {
+    CapturedMotion capture = readCapturedMotion(args.motion);
+    Recording rec{std::make_shared<const Skeleton>(std::move(capture.skeleton)), capture.frame_time, std::move(capture.frames)};
+    printObserved(args.motion.source, rec);
+    return;
+  }
+  if (args.periods.empty()) throw InputError("", 0, "--period", "the monitor period(s) to study (s), e.g. --period 0.01,0.05");
+  if (args.radii.empty()) throw InputError("", 0, "--radius", "the radius model(s) to study, e.g. --radius eq1,reachable");
+  const std::vector<double> periods = parsePeriods(args.periods);
+  const std::vector<RadiusModel> radii = parseRadii(args.radii);
+  TrackerOptions tracker;
+  if (!parseRateEstimator(args.estimator, tracker.estimator))
+    throw InputError("", 0, "--estimator", "finite_difference, adaptive_window or adaptive_window_best_fit, got '" + args.estimator + "'");
+  if (!(std::isfinite(args.reaction_time) && args.reaction_time >= 0.0))
+    throw InputError("", 0, "--reaction-time", "a finite time >= 0 s");
+  if (!(std::isfinite(args.max_acceleration) && args.max_acceleration >= 0.0))
+    throw InputError("", 0, "--max-acceleration", "a finite bound >= 0 m/s^2");
+  tracker.reaction_time = args.reaction_time;
+  tracker.max_acceleration = args.max_acceleration;
+
+  CapturedMotion capture = readCapturedMotion(args.motion);
+  Recording rec;
+  rec.skeleton = std::make_shared<const Skeleton>(std::move(capture.skeleton));
+  rec.frame_time = capture.frame_time;
+  rec.frames = std::move(capture.frames);
+
+  const std::string limits_path = args.limits.empty() ? sourceDir() + "/models/limits/human.yaml" : args.limits;
+  const io::MotionLimitsTable table = io::readMotionLimits(limits_path);
+  // A BVH alone has its own joint names: only the table's default applies unless --limits names them.
+  const bool strict = !args.limits.empty() || io::sourceKind(args.motion.source) != io::SourceKind::Bvh;
+  const std::vector<MotionLimits> bone_limits = io::limitsForBones(table, *rec.skeleton, strict);
+
+  std::shared_ptr<scenario::Scenario> sc;
+  if (!args.scenario.empty()) {
+    sc = std::make_shared<scenario::Scenario>(*io::readScenario(args.scenario));
+    if (sc->checks.empty()) throw InputError(args.scenario, 0, "checks", "at least one monitored robot for --scenario");
+  }
+
+  nlohmann::json modes = nlohmann::json::array();
+  std::printf("%s: %zu frames at %g s, %zu bones; truth = the capture at its full rate\n", args.motion.source.c_str(),
+              rec.frameCount(), rec.frame_time, rec.skeleton->bones().size());
+  std::printf("%-13s %7s %9s %9s %10s %10s %11s %9s %9s\n", "radius", "period", "intervals", "escaped %", "p99 (mm)",
+              "max (mm)", "inflation", "missed", "stop (s)");
+  for (const double period : periods) {
+    const std::size_t every = sampleStep(period, rec.frame_time);
+    for (const RadiusModel model : radii) {
+      TrackerOptions o = tracker;
+      o.radius = model;
+      o.bone_limits = bone_limits;
+      const std::string label = modeName(model) + " @ " + std::to_string(static_cast<int>(std::lround(period * 1e3))) + " ms";
+      const CoverageStats cov = sweptCoverage(rec, every, o, progressBar(label));
+      nlohmann::json j{{"mode", modeName(model)},          {"period_s", period},
+                       {"intervals", cov.intervals},        {"escaped", cov.escaped},
+                       {"escaped_pct", cov.escapedPercent()}, {"excursion_p99_m", cov.excursion_p99},
+                       {"excursion_max_m", cov.excursion_max}, {"inflation_mean_m", cov.inflation_mean},
+                       {"missed_instants", nullptr},        {"stop_time_s", nullptr}};
+      std::string missed = "-", stop = "-";
+      if (sc) {
+        scenario::MissedContactOptions mo;
+        mo.truth_period = rec.frame_time;
+        mo.monitor_period = period;
+        mo.human_radius = model;
+        mo.reaction_time = args.reaction_time;
+        mo.max_acceleration = args.max_acceleration;
+        for (const scenario::ActorSpec& a : sc->actors)
+          mo.human_bone_limits.push_back(a.kind == scenario::ActorKind::Human ? io::limitsForBones(table, *a.skeleton, true)
+                                                                               : std::vector<MotionLimits>{});
+        const std::string backend = args.backend;
+        const scenario::MissedContacts mc = scenario::missedContacts(*sc, mo, [&backend] { return makeBackend(backend); });
+        j["missed_instants"] = mc.missed;
+        j["stop_time_s"] = mc.stop_time;
+        j["instants"] = mc.instants;
+        j["below_threshold_instants"] = mc.below;
+        j["min_true_distance_m"] = mc.min_true_distance;
+        missed = std::to_string(mc.missed);
+        char text[32];
+        std::snprintf(text, sizeof text, "%.2f", mc.stop_time);
+        stop = text;
+      }
+      std::printf("%-13s %4.0f ms %9zu %9.2f %10.2f %10.2f %8.2f mm %9s %9s\n", modeName(model).c_str(), period * 1e3,
+                  cov.intervals, cov.escapedPercent(), 1e3 * cov.excursion_p99, 1e3 * cov.excursion_max,
+                  1e3 * cov.inflation_mean, missed.c_str(), stop.c_str());
+      std::fflush(stdout);
+      modes.push_back(std::move(j));
+    }
+  }
+  if (!args.json.empty()) {
+    std::ofstream out(args.json);
+    if (!out) throw InputError(args.json, 0, "--json", "a writable output file");
+    out << nlohmann::json{{"source", args.motion.source}, {"frame_time_s", rec.frame_time}, {"frames", rec.frameCount()},
+                          {"limits", limits_path}, {"scenario", args.scenario.empty() ? nlohmann::json(nullptr) : nlohmann::json(args.scenario)},
+                          {"modes", modes}}
+               .dump(2)
+        << '\n';
+    if (!out) throw InputError(args.json, 0, "--json", "a file that can be written completely");
+  }
+}
+
+const bool registered = registerCommand(
+    "coverage", "Do dynamic capsules hold a real motion between samples? Escapes, missed contacts, cost", [](CLI::App& sub) {
+      auto args = std::make_shared<CoverageArgs>();
+      sub.footer(
+          "SOURCE is a BVH alone (its own skeleton) or a model file driven by --bvh through --map.\n"
+          "The capture at its full rate is the truth: for each --period P (a multiple of its frame\n"
+          "time) a tracker sees every k-th frame, and each bone's capsule at a sample should contain\n"
+          "the bone's real surface at every captured instant until the next sample. Reported per\n"
+          "radius model and period: intervals (bone x sample interval), the share that escaped, the\n"
+          "99th-percentile and largest excursion outside the capsule, the mean inflation r - r_surface.\n"
+          "--radius: static, eq1 (paper), conservative, reachable (limits from --limits, default\n"
+          "models/limits/human.yaml). With --scenario, the scenario is replayed open loop twice, at the\n"
+          "capture's rate with static radii (the truth) and at P with the model on its humans: missed\n"
+          "= captured instants whose real human-robot distance is below the threshold while the\n"
+          "monitor says RUN; stop = seconds the monitored robots spend stopped.\n"
+          "--json FILE: {\"modes\": [{\"mode\", \"period_s\", \"intervals\", \"escaped\", \"escaped_pct\",\n"
+          "\"excursion_p99_m\", \"excursion_max_m\", \"inflation_mean_m\", \"missed_instants\",\n"
+          "\"stop_time_s\"}]} (null without --scenario). Units: s, m.\n"
+          "--observed: the capture's fastest segment-end speed and largest acceleration per bone (the\n"
+          "data motion limits are chosen against); --period and --radius are then not needed.");
+      sub.add_option("source", args->motion.source, "BVH, or model file / URDF driven by --bvh")->required();
+      sub.add_option("--bvh", args->motion.bvh, "BVH capture driving the model");
+      sub.add_option("--map", args->motion.map, "BVH joint map (YAML) for --bvh");
+      sub.add_option("--lengths", args->motion.lengths, "Segment lengths with --bvh: bvh or model")->capture_default_str();
+      sub.add_option("--scale", args->motion.scale, "BVH length unit in metres (0.01: centimetres)")->capture_default_str();
+      sub.add_option("--period", args->periods, "Monitor periods in s, comma-separated (e.g. 0.01,0.05)");
+      sub.add_option("--radius", args->radii, "Radius models, comma-separated: static,eq1,conservative,reachable");
+      sub.add_flag("--observed", args->observed, "Print each bone's fastest end speed and largest acceleration, then stop");
+      sub.add_option("--limits", args->limits, "Motion limits for reachable (YAML; default models/limits/human.yaml)");
+      sub.add_option("--estimator", args->estimator, "Rate estimator")->capture_default_str();
+      sub.add_option("--reaction-time", args->reaction_time, "Extra horizon for conservative/reachable (s)")->capture_default_str();
+      sub.add_option("--max-acceleration", args->max_acceleration, "Acceleration bound of conservative (m/s^2)")->capture_default_str();
+      sub.add_option("--scenario", args->scenario, "Scenario whose robots are added: missed contacts and stop time");
+      sub.add_option("--backend", args->backend, "Backend of the --scenario replays")->capture_default_str();
+      sub.add_option("--json", args->json, "Write the results as JSON");
+      sub.add_option("--package", args->motion.packages, "URDF package:// location NAME=DIR (repeatable)");
+      sub.callback([args] { runCoverage(*args); });
+    });
+
+}  // namespace
+}  // namespace hriprox::cli
