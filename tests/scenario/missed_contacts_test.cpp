@@ -30,20 +30,32 @@ scenario::MissedContacts run(const scenario::Scenario& sc, RadiusModel model, do
   return scenario::missedContacts(sc, o, [] { return makeBackend("analytic"); });
 }
 
+// The README's missed-contacts table, at the precision it quotes.
 TEST(MissedContacts, AssemblyTask) {
   if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
   const auto sc = io::readScenario(std::string(HRIPROX_SOURCE_DIR) + "/models/scenarios/assembly.yaml");
-  const scenario::MissedContacts eq1 = run(*sc, RadiusModel::Paper, 0.05);
-  const scenario::MissedContacts reach = run(*sc, RadiusModel::Reachable, 0.05);
-  for (const auto& [name, m] : {std::pair{"eq1", eq1}, std::pair{"reachable", reach}})
-    std::printf("%-10s instants %zu below %zu missed %zu (worst %.1f mm, first at %.2f s) stop %.2f s, min real %.3f m\n",
-                name, m.instants, m.below, m.missed, 1e3 * m.worst_missed, m.first_missed_time, m.stop_time,
-                m.min_true_distance);
-  EXPECT_EQ(eq1.instants, 10001u);  // 100 s at 100 fps, both ends
-  // The human does come within the threshold: the test is not vacuous.
-  EXPECT_GT(reach.below, 0u);
-  EXPECT_EQ(reach.missed, 0u) << "first at " << reach.first_missed_time << " s";
-  EXPECT_GE(reach.stop_time, eq1.stop_time);  // the price of the guarantee
+  struct Row {
+    RadiusModel model;
+    std::size_t missed;
+    double stop_s;  // to 0.05 s (the monitor's period)
+  };
+  const Row rows[] = {{RadiusModel::Static, 3, 11.7},
+                      {RadiusModel::Paper, 0, 13.6},
+                      {RadiusModel::Conservative, 0, 13.65},
+                      {RadiusModel::Reachable, 0, 54.25}};
+  for (const Row& row : rows) {
+    const scenario::MissedContacts m = run(*sc, row.model, 0.05);
+    std::printf("%-12s instants %zu below %zu missed %zu (worst %.1f mm, first at %.2f s) stop %.2f s, min real %.3f m\n",
+                std::string(toString(row.model)).c_str(), m.instants, m.below, m.missed, 1e3 * m.worst_missed,
+                m.first_missed_time, m.stop_time, m.min_true_distance);
+    SCOPED_TRACE(std::string(toString(row.model)));
+    EXPECT_EQ(m.instants, 10001u);  // 100 s at 100 fps, both ends
+    // The human does come within the threshold: the test is not vacuous.
+    EXPECT_EQ(m.below, 821u);
+    EXPECT_NEAR(m.min_true_distance, 0.392, 5e-4);
+    EXPECT_EQ(m.missed, row.missed) << "first at " << m.first_missed_time << " s";
+    EXPECT_NEAR(m.stop_time, row.stop_s, 0.025);
+  }
 }
 
 TEST(MissedContacts, PeriodsMustAlign) {
