@@ -74,6 +74,7 @@ Motion readJointsCsv(Skeleton skeleton, const std::string& path) {
 void runPoses(const PosesArgs& args) {
   MotionArgs margs{args.source, args.bvh, args.map, args.lengths, args.scale, args.packages, args.package_paths};
   if (!args.bvh.empty() && !args.joints.empty()) throw InputError("", 0, "--joints", "either --bvh or --joints, not both");
+  if (args.lengths != "bvh" && args.lengths != "model") throw InputError("", 0, "--lengths", "bvh or model, got '" + args.lengths + "'");
   Motion m;
   if (!args.joints.empty()) {
     if (!args.map.empty()) throw InputError("", 0, "--map", "--map only together with --bvh");
