@@ -6,3 +6,7 @@ find_package(urdfdom REQUIRED)
 find_package(assimp REQUIRED)
 hriprox_library(io ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hriprox_io PUBLIC hriprox::core PRIVATE yaml-cpp urdfdom::urdfdom_model assimp::assimp)
+# The data search path's default second entry (io/data_path.hpp): ../shared/data beside the
+# source tree.
+set_source_files_properties(${CMAKE_CURRENT_SOURCE_DIR}/src/data_path.cpp PROPERTIES
+  COMPILE_DEFINITIONS HRIPROX_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -1,4 +1,4 @@
-# Maps ../shared/data/bvh-assimp/Boxing_Toes.bvh (21 joints, ZXY channels, 100 fps, cm) onto
+# Maps data:bvh-assimp/Boxing_Toes.bvh (21 joints, ZXY channels, 100 fps, cm) onto
 # models/human/gypsy18.yaml. Keys are gypsy18 nodes, values BVH joints (names as in the file).
 # BVH joints not listed are dropped: Ab (between Hips and Chest) is composed into chest, so the
 # chest's orientation stays exact and only Ab's displacement of the chest is lost; LeftToes and

@@ -71,7 +71,7 @@ actors:
     base: {rpy: [90, 0, 0]}
     max_link_speed: 15
     motion:
-      bvh: ../../../shared/data/bvh-assimp/Boxing_Toes.bvh
+      bvh: data:bvh-assimp/Boxing_Toes.bvh
       mapping: ../bvh/boxing_toes.yaml
       fixed: {hips.px: 0, hips.pz: 0, hips.y: 0}
       clips:

@@ -1,11 +1,12 @@
 // Fuzzes the BVH joint-map reader and the mapping it drives: an accepted map applied to the
-// first two frames of the real capture (Boxing_Toes.bvh onto gypsy18.yaml, both lengths
-// choices) gives finite frames or an InputError.
+// first two frames of the real capture (Boxing_Toes.bvh from the data path onto gypsy18.yaml,
+// both lengths choices) gives finite frames or an InputError.
 #include <cmath>
 
 #include "fuzz_support.hpp"
 #include "hriprox/io/bvh.hpp"
 #include "hriprox/io/bvh_mapping.hpp"
+#include "hriprox/io/data_path.hpp"
 #include "hriprox/io/model_file.hpp"
 
 #ifndef HRIPROX_SOURCE_DIR
@@ -21,7 +22,7 @@ struct Inputs {
 
 const Inputs& inputs() {
   static const Inputs in = [] {
-    Inputs x{hriprox::io::readBvh(HRIPROX_SOURCE_DIR "/../shared/data/bvh-assimp/Boxing_Toes.bvh"),
+    Inputs x{hriprox::io::readBvh(hriprox::io::requireDataFile("bvh-assimp/Boxing_Toes.bvh")),
              hriprox::io::loadSkeleton(HRIPROX_SOURCE_DIR "/models/human/gypsy18.yaml")};
     x.capture.frame_count = 2;  // the mapping is per frame: two frames exercise it all
     x.capture.frames.resize(2 * x.capture.skeleton.coordinateCount());

@@ -10,11 +10,12 @@
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/bvh_mapping.hpp"
 #include "hriprox/io/model_yaml.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox::io {
 namespace {
 
-const std::string kBoxing = std::string(HRIPROX_SHARED_DATA) + "/bvh-assimp/Boxing_Toes.bvh";
+const std::string kBoxing = hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh");
 const std::string kModel = std::string(HRIPROX_SOURCE_DIR) + "/models/human/gypsy18.yaml";
 const std::string kMap = std::string(HRIPROX_SOURCE_DIR) + "/models/bvh/boxing_toes.yaml";
 

@@ -13,11 +13,12 @@
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/bvh.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox::io {
 namespace {
 
-const std::string kBoxing = std::string(HRIPROX_SHARED_DATA) + "/bvh-assimp/Boxing_Toes.bvh";
+const std::string kBoxing = hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh");
 const std::string kChannels = std::string(HRIPROX_SOURCE_DIR) + "/tests/data/channels.bvh";
 
 // Independent reference: parses the hierarchy with a plain token loop and computes world

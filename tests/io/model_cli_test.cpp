@@ -7,12 +7,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
+#include "support/data_files.hpp"
 
 namespace {
 
 const std::string kBinary = std::string(HRIPROX_BINARY_DIR) + "/tools/hriprox";
 const std::string kSource = HRIPROX_SOURCE_DIR;
-const std::string kData = HRIPROX_SHARED_DATA;
 
 struct CommandRun {
   int status = -1;
@@ -53,11 +53,12 @@ TEST_F(Cli, ModelJsonOfPa10) {
 }
 
 TEST_F(Cli, ModelTableOfPandaAndBvh) {
-  CommandRun r = run("model '" + kData + "/urdf/panda.urdf' --package example-robot-data='" + kData + "/urdf/panda_meshes'");
+  HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
+  CommandRun r = run("model '" + panda + "' --package example-robot-data='" + hriprox::testing::dataPath("urdf/panda_meshes") + "'");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("model panda: 13 nodes, 8 coordinates, 13 bones"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("mimic panda_finger_joint1"), std::string::npos);
-  r = run("model '" + kData + "/bvh-assimp/Boxing_Toes.bvh'");
+  r = run("model '" + hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh") + "'");
   ASSERT_EQ(r.status, 0) << r.out;
   EXPECT_NE(r.out.find("26 nodes, 66 coordinates"), std::string::npos) << r.out;
 }
@@ -89,8 +90,8 @@ TEST_F(Cli, PosesFromJointCsv) {
 }
 
 TEST_F(Cli, PosesOfTheMappedCapture) {
-  const CommandRun r = run("poses '" + kSource + "/models/human/gypsy18.yaml' --bvh '" + kData +
-                    "/bvh-assimp/Boxing_Toes.bvh' --map '" + kSource + "/models/bvh/boxing_toes.yaml' --lengths model");
+  const CommandRun r = run("poses '" + kSource + "/models/human/gypsy18.yaml' --bvh '" + hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh") +
+                    "' --map '" + kSource + "/models/bvh/boxing_toes.yaml' --lengths model");
   ASSERT_EQ(r.status, 0);
   std::size_t lines = 0;
   for (char c : r.out) lines += c == '\n';

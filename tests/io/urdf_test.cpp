@@ -12,12 +12,13 @@
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/io/model_yaml.hpp"
 #include "hriprox/io/urdf.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox::io {
 namespace {
 
-const std::string kPanda = std::string(HRIPROX_SHARED_DATA) + "/urdf/panda.urdf";
-const std::string kPandaMeshes = std::string(HRIPROX_SHARED_DATA) + "/urdf/panda_meshes";
+// The Panda is in no Debian package: its tests skip when it is absent (support/data_files.hpp).
+const std::string kPandaMeshes = hriprox::testing::dataPath("urdf/panda_meshes");
 const std::string kPa10Like = std::string(HRIPROX_SOURCE_DIR) + "/tests/data/pa10_like.urdf";
 const std::string kPa10 = std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml";
 
@@ -43,6 +44,7 @@ LoadOptions quietLoad() {
 }
 
 TEST(Urdf, PandaJointsAndLimits) {
+  HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
   const Skeleton s = readUrdf(kPanda, pandaOptions());
   EXPECT_EQ(s.name, "panda");
   ASSERT_EQ(s.nodes().size(), 13u);  // links 0–8, hand, hand_tcp, two fingers
@@ -67,6 +69,7 @@ TEST(Urdf, PandaJointsAndLimits) {
 }
 
 TEST(Urdf, PandaHomePoseByHand) {
+  HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
   const Skeleton s = readUrdf(kPanda, pandaOptions());
   std::vector<double> q(s.coordinateCount(), 0.0);
   q[7] = 0.03;  // fingers 3 cm open each
@@ -91,6 +94,7 @@ TEST(Urdf, PandaHomePoseByHand) {
 }
 
 TEST(Urdf, PandaRadiiFromTheCollisionMeshes) {
+  HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
   std::vector<std::string> warnings;
   const Skeleton s = readUrdf(kPanda, pandaOptions(&warnings));
   for (const Bone& b : s.bones()) {

@@ -1,4 +1,4 @@
-// The real motion capture the dynamics tests run on: Boxing_Toes.bvh (100 fps, shared data)
+// The real motion capture the dynamics tests run on: Boxing_Toes.bvh (100 fps, data path)
 // mapped onto the gypsy18 human with models/bvh/boxing_toes.yaml, read once per executable.
 #pragma once
 
@@ -8,10 +8,11 @@
 #include "hriprox/io/bvh.hpp"
 #include "hriprox/io/bvh_mapping.hpp"
 #include "hriprox/io/model_file.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox::testing {
 
-inline const std::string kBoxingToesBvh = std::string(HRIPROX_SHARED_DATA) + "/bvh-assimp/Boxing_Toes.bvh";
+inline const std::string kBoxingToesBvh = dataPath("bvh-assimp/Boxing_Toes.bvh");
 inline const std::string kBoxingToesMap = std::string(HRIPROX_SOURCE_DIR) + "/models/bvh/boxing_toes.yaml";
 inline const std::string kGypsy18 = std::string(HRIPROX_SOURCE_DIR) + "/models/human/gypsy18.yaml";
 

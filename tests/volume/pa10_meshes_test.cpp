@@ -12,19 +12,20 @@
 #include "hriprox/volume/capsule_fit.hpp"
 #include "hriprox/volume/link_volumes.hpp"
 #include "hriprox/volume/pa10_links.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox {
 namespace {
 
-const std::string kData = HRIPROX_SHARED_DATA;
+// The PA-10 meshes are in no Debian package: the tests skip when they are absent.
 
 struct Tabulated {
   double sum_cm3 = 0, union_cm3 = 0, sphere_r = 0;
 };
 
 // The Choreonoid rows of the table, by mesh file stem (J1, …).
-std::map<std::string, Tabulated> readTable() {
-  std::ifstream in(kData + "/pa10-derived/pa10_link_volumes.csv");
+std::map<std::string, Tabulated> readTable(const std::string& data) {
+  std::ifstream in(data + "/pa10-derived/pa10_link_volumes.csv");
   std::map<std::string, Tabulated> out;
   std::string line;
   while (std::getline(in, line)) {
@@ -39,7 +40,9 @@ std::map<std::string, Tabulated> readTable() {
 }
 
 TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
-  const auto table = readTable();
+  HRIPROX_DATA_OR_SKIP(derived, "pa10-derived");
+  const std::string data = derived + "/..";
+  const auto table = readTable(data);
   ASSERT_EQ(table.size(), 8u);
   // Bone ends of models/robots/pa10.yaml (PA10.body translations), in each link's frame.
   const std::map<std::string, Eigen::Vector3d> bone_end = {
@@ -50,7 +53,7 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
   options.sphere_union_columns = 128;
   for (const auto& link : volumes::kPa10Links) {
     SCOPED_TRACE(std::string(link.table_name));
-    const auto mesh = io::readMesh(kData + "/pa10-derived/choreonoid_stl/" + std::string(link.mesh));
+    const auto mesh = io::readMesh(data + "/pa10-derived/choreonoid_stl/" + std::string(link.mesh));
     EXPECT_EQ(volumes::badEdgeCount(mesh), 0u);
     const std::string stem(link.mesh.substr(0, link.mesh.find('.')));
     const Tabulated& t = table.at(stem);
@@ -82,8 +85,10 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
 }
 
 TEST(Pa10Meshes, UnreadableFileIsAnInputError) {
-  EXPECT_THROW(io::readMesh(kData + "/pa10-derived/choreonoid_stl/NO_SUCH.stl"), InputError);
-  EXPECT_THROW(io::readMesh(kData + "/pa10-derived/pa10_link_volumes.csv"), InputError);
+  HRIPROX_DATA_OR_SKIP(derived, "pa10-derived");
+  const std::string data = derived + "/..";
+  EXPECT_THROW(io::readMesh(data + "/pa10-derived/choreonoid_stl/NO_SUCH.stl"), InputError);
+  EXPECT_THROW(io::readMesh(data + "/pa10-derived/pa10_link_volumes.csv"), InputError);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/volume/capsule_fit.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox {
 namespace {
@@ -36,6 +37,7 @@ CliRun run(const std::string& args) {
 Eigen::Vector3d vec(const nlohmann::json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
 
 TEST(VolumesCli, JsonShapesHoldEveryVertex) {
+  HRIPROX_DATA_OR_SKIP(meshes, "pa10-derived/choreonoid_stl");
   const auto json = std::filesystem::temp_directory_path() /
                     ("hriprox_volumes_" + std::to_string(std::random_device{}()) + ".json");
   const CliRun r = run("volumes --json " + json.string());
@@ -50,7 +52,7 @@ TEST(VolumesCli, JsonShapesHoldEveryVertex) {
     const auto& l = doc["links"][i];
     SCOPED_TRACE(names[i]);
     EXPECT_EQ(l.at("link").get<std::string>(), names[i]);
-    const auto mesh = io::readMesh(std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl/" +
+    const auto mesh = io::readMesh(meshes + "/" +
                                    l.at("mesh").get<std::string>());
     const Capsule ssl{vec(l["ssl"]["a"]), vec(l["ssl"]["b"]), l["ssl"]["r"].get<double>()};
     const Sphere sphere{vec(l["sphere"]["c"]), l["sphere"]["r"].get<double>()};

@@ -4,6 +4,7 @@
 
 #include "command.hpp"
 #include "hriprox/error.hpp"
+#include "hriprox/io/data_path.hpp"
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/backends.hpp"
@@ -14,7 +15,10 @@
 namespace hriprox::cli {
 
 std::string defaultRobotModel() { return sourceDir() + "/models/robots/pa10.yaml"; }
-std::string defaultMeshDir() { return sourceDir() + "/../shared/data/pa10-derived/choreonoid_stl"; }
+std::string defaultMeshDir() {
+  const char* const meshes = "pa10-derived/choreonoid_stl";
+  return io::findDataFile(meshes).value_or(meshes);
+}
 
 std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
   io::LoadOptions load;

@@ -3,12 +3,17 @@
 #include <charconv>
 #include <cmath>
 #include <fstream>
+#include <algorithm>
 #include <numbers>
 
 #include "hriprox/error.hpp"
+#include "hriprox/io/data_path.hpp"
 
 namespace hriprox::io {
 namespace {
+
+// The largest `Frames:` count accepted (memory follows the frames the file holds, not this).
+constexpr double kMaxBvhFrames = 1e9;
 
 // Splits lines into whitespace-separated tokens and remembers each token's line, so that any
 // error can name where it happened.
@@ -106,7 +111,8 @@ struct Parser {
     return o;
   }
 
-  void joint(const std::string& name, int parent) {
+  // Reads a joint's "{", OFFSET and CHANNELS after its name; adds its node. Returns the index.
+  int openJoint(const std::string& name, int parent) {
     tok.expect("{", ("'{' after the name of " + name).c_str());
     Node node;
     node.name = name;
@@ -172,14 +178,28 @@ struct Parser {
     const int first = skel.nodes()[static_cast<std::size_t>(index)].first_coordinate;
     for (Column& c : cols) columns.push_back({first + c.coordinate, c.factor});
     if (parent >= 0) addBone(parent, index);
+    return index;
+  }
 
-    bool has_children = false;
-    for (;;) {
+  // The hierarchy after "ROOT name", with an explicit stack of open joints instead of one
+  // recursion per level: any depth the memory holds is read (a file nested 10^5 deep is a
+  // chain, not a stack overflow).
+  void hierarchy(const std::string& root) {
+    struct Open {
+      int index;
+      std::string name;
+    };
+    std::vector<Open> open{{openJoint(root, -1), root}};
+    while (!open.empty()) {
+      const int index = open.back().index;
+      const std::string& name = open.back().name;
       const std::string_view t = tok.expectAny(("JOINT, End Site or '}' in " + name).c_str());
-      if (t == "}") break;
-      if (t == "JOINT") {
-        joint(std::string(tok.expectAny("a joint name")), index);
-        has_children = true;
+      if (t == "}") {
+        open.pop_back();
+      } else if (t == "JOINT") {
+        std::string child(tok.expectAny("a joint name"));
+        const int child_index = openJoint(child, index);
+        open.push_back({child_index, std::move(child)});
       } else if (t == "End") {
         tok.expect("Site", "'Site' after 'End'");
         tok.expect("{", "'{' after End Site");
@@ -195,12 +215,10 @@ struct Parser {
           tok.fail("a valid End Site of " + name, e.expected());
         }
         addBone(index, end_index);
-        has_children = true;
       } else {
         tok.fail("JOINT, End Site or '}' in " + name, "got '" + std::string(t) + "'");
       }
     }
-    static_cast<void>(has_children);
   }
 
   void addBone(int parent, int child) {
@@ -214,6 +232,21 @@ struct Parser {
   }
 };
 
+// Bytes from the stream's position to its end, or 0 when it cannot seek (a pipe).
+std::size_t remainingBytes(std::istream& in) {
+  const std::istream::pos_type here = in.tellg();
+  if (here == std::istream::pos_type(-1)) return 0;
+  in.seekg(0, std::ios::end);
+  const std::istream::pos_type end = in.tellg();
+  in.seekg(here);
+  if (end == std::istream::pos_type(-1) || !in) {
+    in.clear();
+    in.seekg(here);
+    return 0;
+  }
+  return static_cast<std::size_t>(end - here);
+}
+
 }  // namespace
 
 BvhMotion parseBvh(std::istream& in, const std::string& source, double scale, double bone_radius) {
@@ -225,13 +258,15 @@ BvhMotion parseBvh(std::istream& in, const std::string& source, double scale, do
   tok.expect("ROOT", "'ROOT' after HIERARCHY");
   const std::string root(tok.expectAny("the root joint name"));
   p.skel.name = root;
-  p.joint(root, -1);
+  p.hierarchy(root);
   const std::string_view motion = tok.expectAny("'MOTION' after the hierarchy");
   if (motion == "ROOT") tok.fail("a single ROOT", "a second ROOT begins here");
   if (motion != "MOTION") tok.fail("'MOTION' after the hierarchy", "got '" + std::string(motion) + "'");
   tok.expect("Frames:", "'Frames:'");
+  const long frames_line = tok.line();
   const double frames = tok.number("the frame count after 'Frames:'");
-  if (frames < 0 || frames != std::floor(frames) || frames > 1e9) tok.fail("a whole frame count >= 0", "got " + std::to_string(frames));
+  if (frames < 0 || frames != std::floor(frames) || frames > kMaxBvhFrames)
+    tok.fail("a whole frame count from 0 to 1e9", "got " + std::to_string(frames));
   tok.expect("Frame", "'Frame Time:'");
   tok.expect("Time:", "'Frame Time:'");
   const double frame_time = tok.number("the frame time in seconds");
@@ -240,20 +275,25 @@ BvhMotion parseBvh(std::istream& in, const std::string& source, double scale, do
 
   BvhMotion m;
   m.frame_time = frame_time;
-  m.frame_count = static_cast<std::size_t>(frames);
+  const std::size_t declared = static_cast<std::size_t>(frames);
   const std::size_t n = p.skel.coordinateCount();
   const std::size_t width = p.columns.size();
-  m.frames.assign(m.frame_count * n, 0.0);
+  // Memory follows the data, not the header: reserve no more frames than the rest of the file
+  // can hold (each value takes at least two bytes, itself and a separator), then grow.
+  const std::size_t room = width == 0 ? declared : std::min(declared, remainingBytes(in) / (2 * width) + 1);
+  m.frames.reserve(room * n);
   std::size_t f = 0;
-  while (f < m.frame_count) {
+  while (f < declared) {
     if (!tok.readLine())
-      throw InputError(source, tok.line(), "frame " + std::to_string(f + 1),
-                       "expected " + std::to_string(m.frame_count) + " frames; the file ends after " + std::to_string(f));
+      throw InputError(source, frames_line, "Frames",
+                       "expected " + std::to_string(declared) + " frames as declared; the file ends after " +
+                           std::to_string(f) + " (line " + std::to_string(tok.line()) + ")");
     const auto& t = tok.lineTokens();
     if (t.empty()) continue;
     if (t.size() != width)
       throw InputError(source, tok.line(), "frame " + std::to_string(f + 1),
                        "expected " + std::to_string(width) + " channel values, got " + std::to_string(t.size()));
+    m.frames.resize(m.frames.size() + n, 0.0);
     double* row = m.frames.data() + f * n;
     for (std::size_t c = 0; c < width; ++c) {
       double v = 0;
@@ -264,6 +304,7 @@ BvhMotion parseBvh(std::istream& in, const std::string& source, double scale, do
     }
     ++f;
   }
+  m.frame_count = f;
   // Files in the wild (Boxing_Toes.bvh among them) carry more frame lines than they declare:
   // they are counted, not read, as other readers do; anything else there is an error.
   while (tok.readLine()) {
@@ -280,7 +321,8 @@ BvhMotion parseBvh(std::istream& in, const std::string& source, double scale, do
   return m;
 }
 
-BvhMotion readBvh(const std::string& path, double scale, double bone_radius) {
+BvhMotion readBvh(const std::string& reference, double scale, double bone_radius) {
+  const std::string path = resolveDataReference(reference);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "", "a readable BVH file");
   return parseBvh(in, path, scale, bone_radius);

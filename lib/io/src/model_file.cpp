@@ -6,6 +6,7 @@
 
 #include "hriprox/error.hpp"
 #include "hriprox/io/bvh.hpp"
+#include "hriprox/io/data_path.hpp"
 #include "hriprox/io/model_yaml.hpp"
 #include "hriprox/io/urdf.hpp"
 
@@ -31,7 +32,8 @@ SourceKind sourceKind(const std::string& path) {
   throw InputError(path, 0, "", "a model file (.yaml, .yml), a URDF (.urdf) or a BVH capture (.bvh)");
 }
 
-Skeleton loadSkeleton(const std::string& path, const LoadOptions& options) {
+Skeleton loadSkeleton(const std::string& reference, const LoadOptions& options) {
+  const std::string path = resolveDataReference(reference);
   switch (sourceKind(path)) {
     case SourceKind::Model: return readModelYaml(path);
     case SourceKind::Urdf: {

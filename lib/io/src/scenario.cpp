@@ -7,14 +7,17 @@
 #include <fstream>
 #include <map>
 #include <numbers>
+#include <sstream>
 
 #include "hriprox/error.hpp"
 #include "hriprox/io/bvh.hpp"
 #include "hriprox/io/bvh_mapping.hpp"
 #include "hriprox/io/csv.hpp"
+#include "hriprox/io/data_path.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/rate_estimator.hpp"
 #include "hriprox/io/motion_limits.hpp"
+#include "hriprox/scenario/limits.hpp"
 #include "yaml_fields.hpp"
 
 namespace hriprox::io {
@@ -37,6 +40,16 @@ struct Context {
     const std::filesystem::path p(path);
     if (p.is_absolute() || base_dir.empty()) return path;
     return (std::filesystem::path(base_dir) / p).lexically_normal().string();
+  }
+  // The file named under `key`: "data:<relative>" through the data search path
+  // (io/data_path.hpp; a missing file is an error naming it and where it comes from), any
+  // other relative path against the scenario's folder.
+  std::string resolve(const Fields& f, std::string_view key) const {
+    const std::string path = f.string(key);
+    if (!isDataReference(path)) return resolve(path);
+    const std::string relative = path.substr(kDataScheme.size());
+    if (auto found = findDataFile(relative)) return *found;
+    f.fail(f.keyPath(key), f.lineOfKey(key), missingDataMessage(relative));
   }
 };
 
@@ -61,6 +74,21 @@ double positive(const Fields& f, std::string_view key, double fallback) {
 double nonNegative(const Fields& f, std::string_view key, double fallback) {
   const double v = f.number(key, fallback);
   if (!(v >= 0.0)) f.fail(f.keyPath(key), f.lineOfKey(key), "a value >= 0");
+  return v;
+}
+
+// Whole numbers from lo to hi, range-checked before any conversion to an integer type.
+constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53: doubles hold every integer up to it
+constexpr double kMaxWindow = 1024;  // samples; the best-fit estimator costs O(window^2) per frame
+
+double wholeNumber(const Fields& f, std::string_view key, double fallback, double lo, double hi) {
+  const double v = f.number(key, fallback);
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    std::ostringstream range;
+    range.precision(17);
+    range << "a whole number from " << lo << " to " << hi;
+    f.fail(f.keyPath(key), f.lineOfKey(key), range.str());
+  }
   return v;
 }
 
@@ -184,14 +212,14 @@ scenario::Clip::Mode clipMode(const Fields& f) {
 // replaces the actor's skeleton by the mapped one (segment lengths as chosen).
 std::shared_ptr<const scenario::MotionSource> readBvhMotion(const Context& cx, const Fields& m,
                                                             std::shared_ptr<const Skeleton>& skeleton) {
-  const std::string bvh_path = cx.resolve(m.string("bvh"));
+  const std::string bvh_path = cx.resolve(m, "bvh");
   const double scale = positive(m, "scale", 0.01);
   BvhMotion bvh = readBvh(bvh_path, scale);
   std::vector<double> frames;
   std::size_t frame_count = bvh.frame_count;
   double frame_time = bvh.frame_time;
   if (m.has("mapping")) {
-    const BvhMapping mapping = readBvhMapping(cx.resolve(m.string("mapping")));
+    const BvhMapping mapping = readBvhMapping(cx.resolve(m, "mapping"));
     MappingOptions mo;
     const std::string lengths = m.string("lengths", "bvh");
     if (lengths == "bvh") {
@@ -281,7 +309,7 @@ void readTracker(const Context& cx, const Fields& a, const Skeleton& skeleton, T
              "finite_difference, adaptive_window or adaptive_window_best_fit, got '" + e + "'");
   }
   t.epsilon = positive(f, "epsilon", t.epsilon);
-  t.max_window = static_cast<int>(positive(f, "max_window", t.max_window));
+  t.max_window = static_cast<int>(wholeNumber(f, "max_window", t.max_window, 1, kMaxWindow));
   if (f.has("radius")) {
     const std::string r = f.string("radius");
     if (!parseRadiusModel(r, t.radius))
@@ -311,7 +339,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
   } else {
     a.fail(a.keyPath("kind"), a.lineOfKey("kind"), "'human' or 'robot', got '" + kind + "'");
   }
-  const std::string model = cx.resolve(a.string("model"));
+  const std::string model = cx.resolve(a, "model");
   LoadOptions lo;
   lo.quiet = true;
   std::shared_ptr<const Skeleton> skeleton;
@@ -336,7 +364,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
     } else if (m.has("csv")) {
       m.allowOnly({"csv", "angle_unit"});
       const double unit = angleUnit(m, "angle_unit", 1.0);
-      spec.motion = readJointCsv(cx.resolve(m.string("csv")), *skeleton, unit);
+      spec.motion = readJointCsv(cx.resolve(m, "csv"), *skeleton, unit);
     } else {
       m.allowOnly({"bvh", "mapping", "lengths", "scale", "clips", "fixed"});
       spec.motion = readBvhMotion(cx, m, skeleton);
@@ -364,7 +392,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
     n.allowOnly({"angular", "linear", "seed"});
     spec.noise_angular = nonNegative(n, "angular", 0.0) * cx.angle;
     spec.noise_linear = nonNegative(n, "linear", 0.0);
-    spec.noise_seed = static_cast<std::uint64_t>(nonNegative(n, "seed", 1.0));
+    spec.noise_seed = static_cast<std::uint64_t>(wholeNumber(n, "seed", 1.0, 0, kMaxExactInteger));
   }
   spec.max_link_speed = positive(a, "max_link_speed", std::numeric_limits<double>::infinity());
   return spec;
@@ -460,6 +488,11 @@ std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const
   sc->description = top.has("description") ? top.string("description") : "";
   sc->period = positive(top, "period", 0.01);
   sc->duration = positive(top, "duration", 1.0);
+  try {
+    scenario::checkFrameCount(source, 0, sc->period, sc->duration);
+  } catch (const InputError& e) {
+    throw InputError(source, top.lineOfKey(e.field()), e.field(), e.expected());
+  }
 
   sc->monitor.timeout = 1.5 * sc->period;  // one missing frame is tolerated, two are not
   if (top.has("monitor")) {

@@ -11,11 +11,11 @@
 #include <map>
 #include <mutex>
 #include <numbers>
-#include <regex>
 #include <sstream>
 
 #include "hriprox/error.hpp"
 #include "hriprox/io/mesh.hpp"
+#include "urdf_scan.hpp"
 
 namespace hriprox::io {
 namespace {
@@ -28,100 +28,6 @@ class CaptureLog : public console_bridge::OutputHandler {
   }
   std::string messages;
 };
-
-// The 1-based line of the element `<tag ... name="name"` in the text, 0 if not found.
-long lineOfElement(const std::string& xml, const std::string& tag, const std::string& name) {
-  const std::regex re("<" + tag + "\\b[^>]*\\bname\\s*=\\s*[\"']" + std::regex_replace(name, std::regex(R"([.^$|()\[\]{}*+?\\])"), R"(\$&)") + "[\"']");
-  std::smatch m;
-  if (!std::regex_search(xml, m, re)) return 0;
-  return 1 + static_cast<long>(std::count(xml.begin(), xml.begin() + m.position(0), '\n'));
-}
-
-// Joint graphs that are not trees are refused here, before urdfdom sees them: urdfdom links
-// the tree with shared pointers before it checks it, so on a joint that is its own parent
-// (found by fuzz_urdf) or a loop of joints it refuses the file but leaks the half-built model;
-// a link with two parent joints it accepts, keeping one of them in the tree and dropping the
-// other joint from it without a word.
-// A textual scan, comments blanked (newlines kept for the line numbers); what it cannot read
-// it leaves to urdfdom.
-void checkJointTree(const std::string& xml, const std::string& source) {
-  std::string text = xml;
-  const std::regex comment(R"(<!--[\s\S]*?-->)");
-  for (std::sregex_iterator it(xml.begin(), xml.end(), comment), end; it != end; ++it)
-    for (auto i = it->position(0); i < it->position(0) + it->length(0); ++i)
-      if (text[static_cast<std::size_t>(i)] != '\n') text[static_cast<std::size_t>(i)] = ' ';
-  const std::regex joint_re(R"(<joint\b([^>]*)>([\s\S]*?)</joint>)");
-  const std::regex name_re(R"(\bname\s*=\s*["']([^"']*)["'])");
-  const std::regex parent_re(R"(<parent\b[^>]*\blink\s*=\s*["']([^"']*)["'])");
-  const std::regex child_re(R"(<child\b[^>]*\blink\s*=\s*["']([^"']*)["'])");
-  struct Edge {
-    std::string joint, parent;
-    long line;
-  };
-  std::map<std::string, Edge> parent_of;  // child link -> its joint
-  for (std::sregex_iterator it(text.begin(), text.end(), joint_re), end; it != end; ++it) {
-    const std::string attrs = (*it)[1].str(), body = (*it)[2].str();
-    std::smatch n, p, c;
-    if (!std::regex_search(attrs, n, name_re) || !std::regex_search(body, p, parent_re) ||
-        !std::regex_search(body, c, child_re))
-      continue;
-    const long line = 1 + static_cast<long>(std::count(text.begin(), text.begin() + it->position(0), '\n'));
-    const std::string joint = n[1].str(), parent = p[1].str(), child = c[1].str();
-    if (parent == child)
-      throw InputError(source, line, "joint '" + joint + "'", "a parent link other than its child '" + child + "'");
-    const auto [at, fresh] = parent_of.emplace(child, Edge{joint, parent, line});
-    if (!fresh)
-      throw InputError(source, line, "joint '" + joint + "'",
-                       "one parent joint per link; link '" + child + "' is already the child of joint '" +
-                           at->second.joint + "' (line " + std::to_string(at->second.line) + ")");
-  }
-  for (const auto& [child, edge] : parent_of) {
-    std::string link = edge.parent;
-    for (std::size_t steps = 0; steps <= parent_of.size(); ++steps) {
-      if (link == child)
-        throw InputError(source, edge.line, "joint '" + edge.joint + "'",
-                         "a tree of joints; link '" + child + "' is its own ancestor (a loop of joints)");
-      const auto up = parent_of.find(link);
-      if (up == parent_of.end()) break;
-      link = up->second.parent;
-    }
-  }
-}
-
-// urdfdom does not know <capsule> (a Drake and SDF extension): it is handed to urdfdom as a
-// cylinder with a negative length, a value no valid cylinder has, and read back as a capsule.
-std::string capsulesAsCylinders(const std::string& xml) {
-  const std::regex tag(R"(<capsule\b([^>]*?)(/?)>)");
-  const std::regex radius_re(R"(\bradius\s*=\s*["']([^"']*)["'])");
-  const std::regex length_re(R"(\blength\s*=\s*["']([^"']*)["'])");
-  std::string out;
-  auto begin = xml.cbegin();
-  std::smatch m;
-  while (std::regex_search(begin, xml.cend(), m, tag)) {
-    out.append(begin, m[0].first);
-    const std::string attrs = m[1].str();
-    std::smatch r, l;
-    if (std::regex_search(attrs, r, radius_re) && std::regex_search(attrs, l, length_re)) {
-      double rv = 0, lv = 0;
-      try {
-        rv = std::stod(r[1].str());
-        lv = std::stod(l[1].str());
-      } catch (const std::exception&) {
-        rv = lv = std::numeric_limits<double>::quiet_NaN();
-      }
-      std::ostringstream cyl;
-      cyl.precision(17);
-      cyl << "<cylinder radius=\"" << rv << "\" length=\"" << (lv > 0 ? -lv : lv) << "\"" << m[2].str() << ">";
-      out += cyl.str();
-    } else {
-      out += "<cylinder" + attrs + m[2].str() + ">";
-    }
-    begin = m[0].second;
-  }
-  out.append(begin, xml.cend());
-  // Closing tags of a non-empty capsule element.
-  return std::regex_replace(out, std::regex(R"(</capsule\s*>)"), "</cylinder>");
-}
 
 Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
@@ -220,12 +126,30 @@ double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& b) {
   return (p - t * b).norm();
 }
 
+// For each node, its child with the most descendants (the first of equals), -1 for a leaf; in
+// one pass over the nodes, which are in topological order.
+std::vector<int> mainChildren(const Skeleton& skel) {
+  const std::size_t count = skel.nodes().size();
+  std::vector<int> descendants(count, 0), best_child(count, -1);
+  for (std::size_t i = count; i-- > 1;)
+    descendants[static_cast<std::size_t>(skel.nodes()[i].parent)] += 1 + descendants[i];
+  for (std::size_t k = 1; k < count; ++k) {
+    int& best = best_child[static_cast<std::size_t>(skel.nodes()[k].parent)];
+    if (best < 0 || descendants[k] > descendants[static_cast<std::size_t>(best)]) best = static_cast<int>(k);
+  }
+  return best_child;
+}
+
 }  // namespace
 
 Skeleton parseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   const std::function<void(const std::string&)> warn =
       options.warn ? options.warn : [](const std::string& m) { std::cerr << "warning: " << m << '\n'; };
-  checkJointTree(xml, source);
+  // Nesting and joint-tree checks, and each element's line, in one pass before urdfdom.
+  const urdf_scan::ElementLines lines = urdf_scan::scan(xml, source);
+  const auto lineOfElement = [&](const std::string& tag, const std::string& name) {
+    return urdf_scan::ElementLines::find(tag == "link" ? lines.links : tag == "joint" ? lines.joints : lines.robots, name);
+  };
   urdf::ModelInterfaceSharedPtr model;
   {
     static std::mutex log_mutex;  // console_bridge's handler is process-wide
@@ -233,7 +157,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
     CaptureLog capture;
     console_bridge::useOutputHandler(&capture);
     try {
-      model = urdf::parseURDF(capsulesAsCylinders(xml));
+      model = urdf::parseURDF(urdf_scan::capsulesAsCylinders(xml));
     } catch (const std::exception& e) {
       capture.messages += e.what();
       model.reset();
@@ -244,7 +168,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
                                            (capture.messages.empty() ? std::string("no robot parsed") : capture.messages) + ")");
   }
   if (model->joints_.empty())
-    throw InputError(source, lineOfElement(xml, "robot", model->getName()), "robot",
+    throw InputError(source, lineOfElement("robot", model->getName()), "robot",
                      "a URDF with at least one joint (this robot has one link and no joints)");
 
   Skeleton skel;
@@ -253,7 +177,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
   std::vector<urdf::LinkConstSharedPtr> order;
   std::vector<urdf::LinkConstSharedPtr> stack{model->getRoot()};
   std::map<std::string, long> link_line;
-  for (const auto& [name, link] : model->links_) link_line[name] = lineOfElement(xml, "link", name);
+  for (const auto& [name, link] : model->links_) link_line[name] = lineOfElement("link", name);
   const auto filePosition = [&](const urdf::LinkConstSharedPtr& l) { return link_line[l->name]; };
   while (!stack.empty()) {
     urdf::LinkConstSharedPtr link = stack.back();
@@ -270,7 +194,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
     node.name = link->name;
     const urdf::JointConstSharedPtr joint = link->parent_joint;
     if (joint) {
-      const long line = lineOfElement(xml, "joint", joint->name);
+      const long line = lineOfElement("joint", joint->name);
       node.parent = skel.findNode(joint->parent_link_name);
       const Eigen::Isometry3d origin = toIsometry(joint->parent_to_joint_origin_transform);
       node.offset = origin.translation();
@@ -328,9 +252,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
   // One bone per link: to the child with the most descendants (the arm goes on, a gripper's
   // finger does not), or along the geometry for a leaf.
   const std::size_t count = skel.nodes().size();
-  std::vector<int> descendants(count, 0);
-  for (std::size_t i = count; i-- > 1;)
-    descendants[static_cast<std::size_t>(skel.nodes()[i].parent)] += 1 + descendants[i];
+  const std::vector<int> main_child = mainChildren(skel);
   for (std::size_t i = 0; i < count; ++i) {
     const auto& link = order[i];
     LinkGeometry geometry;
@@ -344,10 +266,7 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
     Bone bone;
     bone.name = link->name;
     bone.node = static_cast<int>(i);
-    int child = -1;
-    for (std::size_t k = i + 1; k < count; ++k)
-      if (skel.nodes()[k].parent == static_cast<int>(i) && (child < 0 || descendants[k] > descendants[static_cast<std::size_t>(child)]))
-        child = static_cast<int>(k);
+    const int child = main_child[i];
     if (child >= 0) {
       bone.child = child;
       bone.end = skel.nodes()[static_cast<std::size_t>(child)].offset;

@@ -2,6 +2,7 @@
 // InputError with the file, the 1-based line and the key, and a check for unknown keys.
 #pragma once
 
+#include <yaml-cpp/depthguard.h>
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -115,10 +116,15 @@ class Fields {
   long line_;
 };
 
-// Parses YAML text; syntax errors become InputError with the line.
+// Parses YAML text; syntax errors become InputError with the line. yaml-cpp parses nested
+// collections by recursion and stops it itself (DeepRecursion, some 500 levels): the files
+// read here nest 5 deep at most, and the readers walk the nodes without recursion.
 inline YAML::Node load(const std::string& text, const std::string& source) {
   try {
     return YAML::Load(text);
+  } catch (const YAML::DeepRecursion& e) {
+    throw InputError(source, e.mark.line + 1, "",
+                     "YAML nested less deeply (the parser stops at " + std::to_string(e.depth()) + " levels of recursion)");
   } catch (const YAML::ParserException& e) {
     throw InputError(source, e.mark.line + 1, "", "well-formed YAML (" + e.msg + ")");
   }

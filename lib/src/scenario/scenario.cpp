@@ -1,10 +1,29 @@
 #include "hriprox/scenario/scenario.hpp"
 
 #include <cmath>
+#include <sstream>
 
 #include "hriprox/error.hpp"
+#include "hriprox/scenario/limits.hpp"
 
 namespace hriprox::scenario {
+
+void checkFrameCount(const std::string& source, long line, double period, double duration) {
+  std::ostringstream got;
+  got.precision(6);
+  if (!(period >= kMinPeriod)) {
+    got << period;
+    throw InputError(source, line, "period",
+                     "a sampling period of at least 1e-09 s (the resolution of the clock frames are timed with), got " +
+                         got.str() + " s");
+  }
+  if (!(std::floor(duration / period + 1e-9) < static_cast<double>(kMaxFrames))) {
+    got << duration << " s / " << period << " s = " << duration / period;
+    throw InputError(source, line, "duration",
+                     "at most 1e8 frames (duration / period), got " + got.str() +
+                         " (shorten the duration or lengthen the period)");
+  }
+}
 
 int Scenario::findActor(std::string_view actor_name) const {
   for (std::size_t i = 0; i < actors.size(); ++i)
@@ -13,13 +32,16 @@ int Scenario::findActor(std::string_view actor_name) const {
 }
 
 std::size_t Scenario::frameCount() const {
-  if (!(period > 0.0) || !(duration >= 0.0) || !std::isfinite(duration / period)) return 0;
-  return static_cast<std::size_t>(std::floor(duration / period + 1e-9)) + 1;
+  if (!(period > 0.0) || !(duration >= 0.0)) return 0;
+  const double steps = std::floor(duration / period + 1e-9);  // checked before the conversion
+  if (!(steps < static_cast<double>(kMaxFrames))) return 0;
+  return static_cast<std::size_t>(steps) + 1;
 }
 
 void Scenario::validate() const {
   if (!(period > 0.0) || !std::isfinite(period)) throw InputError(source, 0, "period", "a sampling period > 0 (s)");
   if (!(duration >= 0.0) || !std::isfinite(duration)) throw InputError(source, 0, "duration", "a duration >= 0 (s)");
+  checkFrameCount(source, 0, period, duration);
   if (actors.empty()) throw InputError(source, 0, "actors", "at least one actor");
   for (std::size_t i = 0; i < actors.size(); ++i) {
     const ActorSpec& a = actors[i];
