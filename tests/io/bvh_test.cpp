@@ -258,7 +258,7 @@ TEST(Bvh, MalformedFilesNameTheLineAndWhatWasExpected) {
   // Truncated: the second frame is missing.
   InputError e = parseError(std::string(kHeader) + "MOTION\nFrames: 2\nFrame Time: 0.1\n0 0 0 0 0 0 1 2 3\n");
   EXPECT_EQ(e.source(), "bad.bvh");
-  EXPECT_NE(std::string(e.what()).find("expected 2 frames; the file ends after 1"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("expected 2 frames as declared; the file ends after 1"), std::string::npos) << e.what();
   // A frame with a value missing.
   e = parseError(std::string(kHeader) + "MOTION\nFrames: 1\nFrame Time: 0.1\n0 0 0 0 0 0 1 2\n");
   EXPECT_EQ(e.line(), 19);
