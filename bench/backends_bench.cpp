@@ -1,7 +1,7 @@
 // The sphere-set workload of the earlier work next to the capsule backends: every link pair
 // (PerPair query, no distance limit), so the Bullet backends test every sphere pair (2380 or
 // 1886 per frame) as the earlier systems did, while the capsule backends test 144. Same smooth
-// 100 Hz workcell trajectory as Frame18x8 (bench/distance_bench.cpp).
+// workcell trajectory, frames 20 ms apart, as Frame18x8 (bench/distance_bench.cpp).
 #include <benchmark/benchmark.h>
 
 #include "analytic/workcell_scenes.hpp"

@@ -6,6 +6,7 @@
 #include "hriprox/analytic/analytic_backend.hpp"
 #include "hriprox/analytic/batch_kernel.hpp"
 #include "hriprox/backends.hpp"
+#include "hriprox/fcl/fcl_backend.hpp"
 #include "hriprox/signed_distance.hpp"
 #include "support/random_scenes.hpp"
 
@@ -59,8 +60,8 @@ void PairDistanceBatch(benchmark::State& state, analytic::SimdPath path) {
       kPairs * 1e-9, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
 }
 
-// Frames of one human next to one arm: a smooth 100 Hz trajectory (what a tracker feeds) or
-// independent random poses (no coherence from frame to frame).
+// Frames of one human next to one arm: a smooth trajectory sampled every 20 ms (every second
+// frame of the 100 Hz workcell) or independent random poses (no coherence between frames).
 const std::vector<testing::HumanRobotFrame>& frames(bool smooth) {
   static const auto trajectory = [] {
     const testing::Workcell cell(1, 1, testing::Layout::Spread, 7);
@@ -121,6 +122,19 @@ const bool registered = [] {
         Frame18x8(s, makeBackend(name), smooth);
       });
     }
+    // FCL as this backend used it before (one pass with witness points for every pair, no
+    // seed) and with each of the two changes alone: the best usage is the default above.
+    const std::pair<const char*, FclTuning> fcl_variants[] = {
+        {"fcl_broadphase_onepass_noseed", {false, false}},
+        {"fcl_broadphase_noseed", {true, false}},
+    };
+    for (const auto& [variant, tuning] : fcl_variants)
+      benchmark::RegisterBenchmark((family + variant).c_str(), [tuning, smooth](benchmark::State& s) {
+        Frame18x8(s, std::make_unique<FclBackend>(FclMode::BroadPhase, tuning), smooth);
+      });
+    benchmark::RegisterBenchmark((family + "fcl_onepass").c_str(), [smooth](benchmark::State& s) {
+      Frame18x8(s, std::make_unique<FclBackend>(FclMode::Pairwise, FclTuning{false, false}), smooth);
+    });
     // The pruned backend on each slower instruction set, for the dispatch comparison.
     for (SimdPath p : {SimdPath::Sse2, SimdPath::Avx2})
       if (analytic::isSupported(p) && p != analytic::bestSimdPath())

@@ -12,3 +12,7 @@ endif()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/ompl/CMakeLists.txt)
   add_subdirectory(ompl)
 endif()
+
+# The core's SIMD loops: no FMA contraction, so that the AVX-512, AVX2 and SSE2 paths round
+# alike and a result does not depend on the machine (simd.hpp).
+set_source_files_properties(src/simd_kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "hriprox/error.hpp"
+#include "hriprox/simd.hpp"
 
 namespace hriprox {
 namespace {
@@ -22,20 +23,44 @@ Eigen::Matrix3d axisRotation(int axis, double angle) {
   return r;
 }
 
-// m = m · R_axis(angle), updating the two columns the rotation mixes (12 multiplications
-// instead of a 3×3 product).
-void rotateAbout(Eigen::Matrix3d& m, int axis, double angle) {
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  const int p = (axis + 1) % 3;
-  const int q = (axis + 2) % 3;
+// m = m · R_axis(angle) for the angle's cosine c and sine s, updating the two columns the
+// rotation mixes (12 multiplications instead of a 3×3 product).
+template <int kAxis>
+[[gnu::always_inline]] inline void rotateAbout(Eigen::Matrix3d& m, double c, double s) {
+  constexpr int p = (kAxis + 1) % 3;
+  constexpr int q = (kAxis + 2) % 3;
   const Eigen::Vector3d mp = m.col(p);
   m.col(p) = c * mp + s * m.col(q);
   m.col(q) = c * m.col(q) - s * mp;
 }
 
-void rotateEuler(Eigen::Matrix3d& m, EulerOrder order, const double* q) {
-  for (int k = 0; k < 3; ++k) rotateAbout(m, eulerAxis(order, k), q[k]);
+[[gnu::always_inline]] inline void rotateAbout(Eigen::Matrix3d& m, int axis, double c, double s) {
+  switch (axis) {
+    case 0: rotateAbout<0>(m, c, s); break;
+    case 1: rotateAbout<1>(m, c, s); break;
+    default: rotateAbout<2>(m, c, s); break;
+  }
+}
+
+// The axes of the three rotations of each EulerOrder (as eulerAxis), here so that they inline.
+constexpr int kEulerAxes[6][3] = {{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}};
+
+// Rotation by an angle of cosine c and sine s about a unit axis (Rodrigues).
+Eigen::Matrix3d axisAngle(const Eigen::Vector3d& a, double c, double s) {
+  Eigen::Matrix3d k;
+  k << 0, -a.z(), a.y(), a.z(), 0, -a.x(), -a.y(), a.x(), 0;
+  return Eigen::Matrix3d::Identity() + s * k + (1.0 - c) * (k * k);
+}
+
+// Angles of a node's joint whose sines and cosines the frame needs: 1 for a revolute joint,
+// 3 for a spherical or free one (its Euler angles), 0 otherwise.
+int rotationCount(JointType type) {
+  switch (type) {
+    case JointType::Revolute: return 1;
+    case JointType::Spherical:
+    case JointType::Free: return 3;
+    default: return 0;
+  }
 }
 
 // The coordinate axis (0, 1, 2) an axis is equal to, or -1.
@@ -92,33 +117,62 @@ void forwardKinematics(const Skeleton& skeleton, std::span<const double> q,
                                                " joint coordinates, got " + std::to_string(q.size()));
   if (poses.size() != nodes.size())
     throw InputError("", 0, skeleton.name, "expected room for " + std::to_string(nodes.size()) + " poses");
-  for (std::size_t i = 0; i < nodes.size(); ++i) {
-    const Node& n = nodes[i];
-    const Eigen::Isometry3d& parent = n.parent < 0 ? base : poses[static_cast<std::size_t>(n.parent)];
-    double scratch = 0;
-    const double* v = jointValues(n, q.data(), scratch);
-    // pose = parent · Trans(offset) · rotation · motion, as 3×3 and 3×1 products only.
-    Eigen::Matrix3d frame = parent.linear() * n.rotation;
-    Eigen::Vector3d t = parent.linear() * n.offset + parent.translation();
-    switch (n.joint.type) {
-      case JointType::Fixed: break;
-      case JointType::Revolute: {
-        const int axis = unitAxis(n.joint.axis);
-        if (axis >= 0) rotateAbout(frame, axis, v[0]);
-        else frame = frame * Eigen::AngleAxisd(v[0], n.joint.axis).toRotationMatrix();
-        break;
-      }
-      case JointType::Prismatic: t += frame * (v[0] * n.joint.axis); break;
-      case JointType::Spherical: rotateEuler(frame, n.joint.order, v); break;
-      case JointType::Free:
-        t += frame * Eigen::Vector3d(v[0], v[1], v[2]);
-        rotateEuler(frame, n.joint.order, v + 3);
-        break;
+  // The sines and cosines of a run of nodes come first, in one batch (sinCos: SIMD lanes, no
+  // libm call per angle, which was most of the cost); then the poses of that run.
+  constexpr std::size_t kBatch = 96;
+  double angle[kBatch], sine[kBatch], cosine[kBatch];
+  std::size_t first = 0;
+  while (first < nodes.size()) {
+    std::size_t last = first, m = 0;
+    for (; last < nodes.size(); ++last) {
+      const Node& n = nodes[last];
+      const auto r = static_cast<std::size_t>(rotationCount(n.joint.type));
+      if (m + r > kBatch) break;
+      double scratch = 0;
+      const double* v = jointValues(n, q.data(), scratch);
+      if (n.joint.type == JointType::Free) v += 3;
+      for (std::size_t k = 0; k < r; ++k) angle[m++] = v[k];
     }
-    Eigen::Isometry3d& out = poses[i];
-    out.linear() = frame;
-    out.translation() = t;
-    out.makeAffine();
+    sinCos(std::span<const double>(angle, m), std::span<double>(sine, m), std::span<double>(cosine, m));
+    m = 0;
+    for (std::size_t i = first; i < last; ++i) {
+      const Node& n = nodes[i];
+      const Eigen::Isometry3d& parent = n.parent < 0 ? base : poses[static_cast<std::size_t>(n.parent)];
+      // pose = parent · Trans(offset) · rotation · motion, as 3×3 and 3×1 products only.
+      Eigen::Matrix3d frame = parent.linear() * n.rotation;
+      Eigen::Vector3d t = parent.linear() * n.offset + parent.translation();
+      switch (n.joint.type) {
+        case JointType::Fixed: break;
+        case JointType::Revolute: {
+          const int axis = unitAxis(n.joint.axis);
+          if (axis >= 0) rotateAbout(frame, axis, cosine[m], sine[m]);
+          else frame = frame * axisAngle(n.joint.axis, cosine[m], sine[m]);
+          ++m;
+          break;
+        }
+        case JointType::Prismatic: {
+          double scratch = 0;
+          t += frame * (jointValues(n, q.data(), scratch)[0] * n.joint.axis);
+          break;
+        }
+        case JointType::Free: {
+          const double* v = q.data() + n.first_coordinate;
+          t += frame * Eigen::Vector3d(v[0], v[1], v[2]);
+          [[fallthrough]];
+        }
+        case JointType::Spherical:
+          for (const int axis : kEulerAxes[static_cast<int>(n.joint.order)]) {
+            rotateAbout(frame, axis, cosine[m], sine[m]);
+            ++m;
+          }
+          break;
+      }
+      Eigen::Isometry3d& out = poses[i];
+      out.linear() = frame;
+      out.translation() = t;
+      out.makeAffine();
+    }
+    first = last;
   }
 }
 

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "hriprox/error.hpp"
+#include "simd_kernels.hpp"
 
 namespace hriprox {
 
@@ -48,10 +49,14 @@ JointRateEstimator::JointRateEstimator(RateEstimator method, std::span<const dou
   capacity_ = method == RateEstimator::FiniteDifference ? 2 : max_window + 1;
   const auto cap = static_cast<std::size_t>(capacity_);
   times_.assign(cap, 0.0);
-  history_.assign(epsilons_.size() * cap, 0.0);
+  stride_ = (epsilons_.size() + detail::kSimdLanes - 1) / detail::kSimdLanes * detail::kSimdLanes;
+  history_.assign(stride_ * cap, 0.0);
+  padded_epsilons_.assign(stride_, 1.0);
+  std::copy(epsilons_.begin(), epsilons_.end(), padded_epsilons_.begin());
+  row_of_.assign(cap, 0);
   age_time_.assign(cap, 0.0);
   inv_age_time_.assign(cap, 0.0);
-  scratch_.assign(epsilons_.size() * 6, 0.0);
+  scratch_.assign(std::max(epsilons_.size() * 6, stride_), 0.0);
   rates_.assign(epsilons_.size(), 0.0);
   windows_.assign(epsilons_.size(), 0);
 }
@@ -66,7 +71,7 @@ void JointRateEstimator::reset() {
 const double* JointRateEstimator::row(int age) const {
   int slot = head_ - age;
   if (slot < 0) slot += capacity_;
-  return history_.data() + static_cast<std::size_t>(slot) * epsilons_.size();
+  return history_.data() + static_cast<std::size_t>(slot) * stride_;
 }
 
 void JointRateEstimator::push(double time, std::span<const double> values) {
@@ -83,8 +88,8 @@ void JointRateEstimator::push(double time, std::span<const double> values) {
   head_ = head_ + 1 == capacity_ ? 0 : head_ + 1;
   count_ = std::min(count_ + 1, capacity_);
   times_[static_cast<std::size_t>(head_)] = time;
-  std::copy(values.begin(), values.end(), history_.begin() + static_cast<std::ptrdiff_t>(
-                                                                 static_cast<std::size_t>(head_) * values.size()));
+  std::copy(values.begin(), values.end(),
+            history_.begin() + static_cast<std::ptrdiff_t>(static_cast<std::size_t>(head_) * stride_));
   if (count_ < 2) return;
 
   // Elapsed time back to each stored sample, shared by all channels.
@@ -115,75 +120,26 @@ void JointRateEstimator::push(double time, std::span<const double> values) {
 // d_i = y0 − y_i. Intersecting these intervals while n grows tests every window in O(1), so
 // the literal maximum of eq. 3 over all n ≤ max_window costs O(max_window). Once a channel's
 // interval is empty no longer window can be valid for it (and none is taken: its slope
-// cannot lie in an empty interval); the sweep stops when every channel's interval is empty (checked every 8 windows).
-namespace {
-
-// One window length for every channel: branch-free so that it vectorises; on x86-64 also
-// compiled for AVX2 and AVX-512, chosen at load time (the widest the CPU has).
-// Not under ThreadSanitizer: the clones' ifunc resolver runs while the program is being
-// relocated, before the TSan runtime exists, and the instrumented resolver crashes there.
-#if defined(__has_feature)
-#if __has_feature(thread_sanitizer)
-#define HRIPROX_NO_CLONES 1
-#endif
-#endif
-#if defined(__SANITIZE_THREAD__)
-#define HRIPROX_NO_CLONES 1
-#endif
-#if defined(__x86_64__) && defined(__GNUC__) && defined(__has_attribute) && !defined(HRIPROX_NO_CLONES)
-#if __has_attribute(target_clones)
-#define HRIPROX_SIMD_CLONES [[gnu::target_clones("avx512f", "avx2", "default")]]
-#endif
-#endif
-#ifndef HRIPROX_SIMD_CLONES
-#define HRIPROX_SIMD_CLONES
-#endif
-HRIPROX_SIMD_CLONES
-void sweepEndFit(std::size_t channels, const double* __restrict y0, const double* __restrict yn,
-                 const double* __restrict eps, double inv, double window, double* __restrict lower,
-                 double* __restrict upper, double* __restrict rate, double* __restrict best_n) {
-  for (std::size_t c = 0; c < channels; ++c) {
-    const double d = y0[c] - yn[c];
-    const double slope = d * inv;
-    const double l = lower[c], u = upper[c], r = rate[c], b = best_n[c];  // loads first, or
-    const bool valid = (slope >= l) & (slope <= u);                       // GCC 12 keeps it scalar
-    rate[c] = valid ? slope : r;
-    best_n[c] = valid ? window : b;
-    const double lo = (d - eps[c]) * inv, hi = (d + eps[c]) * inv;
-    lower[c] = l > lo ? l : lo;
-    upper[c] = u < hi ? u : hi;
-  }
-}
-
-}  // namespace
-
+// cannot lie in an empty interval). The sweep runs on lanes of 8 channels that keep their
+// intervals in registers over the whole window and stop as soon as all 8 are empty
+// (simd_kernels_impl.inc); the rate is recomputed from the window taken, with the same
+// operations as the slope it was taken with, so it is the same double.
 void JointRateEstimator::estimateEndFit() {
   const std::size_t channels = epsilons_.size();
-  double* lower = scratch_.data();
-  double* upper = lower + channels;
-  double* best_n = upper + channels;
-  double* rate = rates_.data();
-  const double* eps = epsilons_.data();
-  for (std::size_t c = 0; c < channels; ++c) {
-    lower[c] = -std::numeric_limits<double>::infinity();
-    upper[c] = std::numeric_limits<double>::infinity();
-    best_n[c] = 0.0;
-    rate[c] = 0.0;
+  for (int age = 0; age < count_; ++age) {
+    int slot = head_ - age;
+    if (slot < 0) slot += capacity_;
+    row_of_[static_cast<std::size_t>(age)] = static_cast<std::size_t>(slot) * stride_;
   }
+  double* best_n = scratch_.data();
+  detail::simdKernels().end_fit(stride_ / detail::kSimdLanes, count_, history_.data(), row_of_.data(),
+                                inv_age_time_.data(), padded_epsilons_.data(), best_n);
   const double* y0 = row(0);
-  for (int n = 1; n < count_; ++n) {
-    const double* __restrict yn = row(n);
-    const double inv = inv_age_time_[static_cast<std::size_t>(n)];
-    const double window = static_cast<double>(n);
-    sweepEndFit(channels, y0, yn, eps, inv, window, lower, upper, rate, best_n);
-    // A reduction in the sweep would keep it scalar: test for "all closed" now and then.
-    if (n % 8 == 0) {
-      bool open = false;
-      for (std::size_t c = 0; c < channels && !open; ++c) open = lower[c] <= upper[c];
-      if (!open) break;
-    }
+  for (std::size_t c = 0; c < channels; ++c) {
+    const int n = static_cast<int>(best_n[c]);
+    windows_[c] = n;
+    rates_[c] = n > 0 ? (y0[c] - row(n)[c]) * inv_age_time_[static_cast<std::size_t>(n)] : 0.0;
   }
-  for (std::size_t c = 0; c < channels; ++c) windows_[c] = static_cast<int>(best_n[c]);
 }
 
 // Least-squares line y ≈ a + m·τ over ages 0..n (τ = time before the newest sample, values

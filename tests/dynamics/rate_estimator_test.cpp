@@ -9,6 +9,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -160,6 +161,70 @@ TEST(JointRateEstimator, ChannelsAreIndependent) {
       }
     }
   }
+}
+
+// The end-fit sweep as it was written before it ran on SIMD lanes with early exits: one
+// channel at a time, every window, the interval intersection of eq. 3 with the same
+// arithmetic. The estimator must give the same doubles, not just close ones.
+struct ReferenceEndFit {
+  double rate = 0.0;
+  int window = 0;
+};
+ReferenceEndFit referenceEndFit(const std::vector<double>& t, const std::vector<double>& y, std::size_t k,
+                                double eps, int max_window) {
+  ReferenceEndFit out;
+  double lower = -std::numeric_limits<double>::infinity(), upper = std::numeric_limits<double>::infinity();
+  for (int n = 1; n <= max_window && static_cast<std::size_t>(n) <= k; ++n) {
+    const std::size_t i = k - static_cast<std::size_t>(n);
+    const double inv = 1.0 / (t[k] - t[i]);
+    const double d = y[k] - y[i];
+    const double slope = d * inv;
+    if (slope >= lower && slope <= upper) {
+      out.rate = slope;
+      out.window = n;
+    }
+    lower = std::max(lower, (d - eps) * inv);
+    upper = std::min(upper, (d + eps) * inv);
+  }
+  return out;
+}
+
+TEST(AdaptiveWindow, LanesAndEarlyExitsGiveTheReferenceSweepBitForBit) {
+  // 21 channels (two whole blocks of 8 and a partial one): slow and fast sinusoids, ramps,
+  // steps and noise, jittered times, a window of 32 that the ring buffer wraps many times.
+  constexpr std::size_t kChannels = 21;
+  constexpr int kWindow = 32;
+  std::mt19937_64 rng(23);
+  std::normal_distribution<double> noise(0.0, 0.002);
+  std::vector<double> eps(kChannels);
+  for (std::size_t c = 0; c < kChannels; ++c) eps[c] = 0.001 * static_cast<double>(1 + c % 7);
+  JointRateEstimator e(RateEstimator::AdaptiveWindow, eps, kWindow);
+  std::vector<double> t;
+  std::vector<std::vector<double>> y(kChannels);
+  std::size_t short_windows = 0, long_windows = 0;
+  for (std::size_t k = 0; k < 1500; ++k) {
+    t.push_back(0.01 * static_cast<double>(k) + 0.002 * std::sin(static_cast<double>(k)));
+    double row[kChannels];
+    for (std::size_t c = 0; c < kChannels; ++c) {
+      const double f = 0.1 * static_cast<double>(1 + c % 11);  // Hz
+      double v = (c % 3 == 0 ? 0.8 : 0.2) * std::sin(2 * std::numbers::pi * f * t.back() + static_cast<double>(c));
+      if (c % 5 == 1) v += (t.back() > 7.0 ? 0.5 : 0.0) + 0.3 * t.back();  // step and ramp
+      row[c] = v + (c % 2 ? noise(rng) : 0.0);
+      y[c].push_back(row[c]);
+    }
+    e.push(t.back(), row);
+    if (k == 0) continue;
+    for (std::size_t c = 0; c < kChannels; ++c) {
+      const ReferenceEndFit r = referenceEndFit(t, y[c], k, eps[c], kWindow);
+      ASSERT_EQ(e.windows()[c], r.window) << "channel " << c << " sample " << k;
+      ASSERT_EQ(e.rates()[c], r.rate) << "channel " << c << " sample " << k;
+      short_windows += r.window < 8;
+      long_windows += r.window == kWindow;
+    }
+  }
+  // Both the early exit and the full sweep must have been exercised.
+  EXPECT_GT(short_windows, 1000u);
+  EXPECT_GT(long_windows, 1000u);
 }
 
 TEST(JointRateEstimator, RefusesBadInputAndKeepsItsState) {

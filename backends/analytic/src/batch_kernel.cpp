@@ -3,6 +3,7 @@
 // -fno-math-errno -fno-trapping-math (see CMakeLists.txt): without them GCC keeps the
 // branch-free lane loops scalar. It includes no Eigen and no FCL header.
 #include "hriprox/analytic/batch_kernel.hpp"
+#include "hriprox/simd.hpp"
 
 #include <cstdint>
 #include <stdexcept>
@@ -57,9 +58,14 @@ bool isSupported(SimdPath path) {
 }
 
 SimdPath bestSimdPath() {
-  static const SimdPath best = isSupported(SimdPath::Avx512) ? SimdPath::Avx512
-                               : isSupported(SimdPath::Avx2) ? SimdPath::Avx2
-                                                             : SimdPath::Sse2;
+  static const SimdPath best = [] {
+    const SimdPath cpu = isSupported(SimdPath::Avx512) ? SimdPath::Avx512
+                         : isSupported(SimdPath::Avx2) ? SimdPath::Avx2
+                                                       : SimdPath::Sse2;
+    // The cap of HRIPROX_SIMD (hriprox/simd.hpp), shared with the core's loops.
+    const auto cap = static_cast<SimdPath>(static_cast<int>(hriprox::simdLevel()));
+    return static_cast<int>(cap) < static_cast<int>(cpu) ? cap : cpu;
+  }();
   return best;
 }
 

@@ -87,6 +87,13 @@ void setPose(FclLink& link, const Capsule& c) {
 
 struct FclBackend::Impl {
   std::vector<FclActor> actors;  // indexed by ActorId
+  // last[a][b]: the winning link pair of the last Minimum query (a, b), for the seed.
+  struct LastPair {
+    std::uint32_t i = kNoLink;
+    std::uint32_t j = kNoLink;
+  };
+  static constexpr std::uint32_t kNoLink = std::numeric_limits<std::uint32_t>::max();
+  std::vector<std::vector<LastPair>> last;
 
   FclActor& get(ActorId id) {
     if (actors.size() <= id) actors.resize(id + 1);
@@ -169,6 +176,35 @@ PairDistance fclPair(const FclLink& la, const Capsule& ca, const FclLink& lb, co
   return p;
 }
 
+// The signed distance of one link pair through FCL, value only (the first of two passes).
+// Same double as fclPair's distance: the same FCL routine, only without nearest points.
+double fclValue(const FclLink& la, const Capsule& ca, const FclLink& lb, const Capsule& cb) {
+  const fcl::CollisionObjectd* oa = la.zero_length ? la.sphere_object.get() : la.capsule_object.get();
+  const fcl::CollisionObjectd* ob = lb.zero_length ? lb.sphere_object.get() : lb.capsule_object.get();
+  fcl::DistanceRequestd request;
+  request.enable_nearest_points = false;
+  request.enable_signed_distance = false;
+  fcl::DistanceResultd fr;
+  const double d = fcl::distance(oa, ob, request, fr);
+  if ((la.zero_length || lb.zero_length) && d < 0.0) return signedDistance(ca, cb).distance;
+  return d;
+}
+
+// The best pair of a Minimum query's first pass.
+struct FirstPass {
+  double value = std::numeric_limits<double>::infinity();
+  std::uint32_t i = 0, j = 0;
+  bool found = false;
+  void add(double v, std::uint32_t a, std::uint32_t b) {
+    if (!found || v < value) {
+      value = v;
+      i = a;
+      j = b;
+      found = true;
+    }
+  }
+};
+
 struct BroadPhaseQuery {
   const unsigned char* enabled_a;
   const unsigned char* enabled_b;
@@ -179,6 +215,8 @@ struct BroadPhaseQuery {
   ActorId a, b;
   const DistanceRequest* request;
   PairAccumulator* acc;
+  FirstPass* first_pass;  // non-null: value-only Minimum pass
+  std::uint32_t skip_i, skip_j;  // the seed pair, already evaluated
   std::size_t tests = 0;
 };
 
@@ -192,10 +230,11 @@ double pruneThreshold(double bound) {
 
 }  // namespace
 
-FclBackend::FclBackend(FclMode mode) : mode_(mode), impl_(std::make_unique<Impl>()) {}
+FclBackend::FclBackend(FclMode mode, FclTuning tuning)
+    : mode_(mode), tuning_(tuning), impl_(std::make_unique<Impl>()) {}
 
 FclBackend::FclBackend(const FclBackend& other)
-    : ProximityBackend(other), mode_(other.mode_), impl_(std::make_unique<Impl>()) {
+    : ProximityBackend(other), mode_(other.mode_), tuning_(other.tuning_), impl_(std::make_unique<Impl>()) {
   // FCL objects are not copyable: rebuild them from the copied state.
   for (ActorId id = 0; id < other.impl_->actors.size(); ++id) {
     if (!hasActor(id)) continue;
@@ -235,14 +274,39 @@ void FclBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest& re
   const FclActor& fb = impl_->get(b);
   PairAccumulator acc(request, result, A.capsules.size());
   std::size_t tests = 0;
+  const bool two_pass = tuning_.two_pass && request.type == QueryType::Minimum;
+  FirstPass first;
+  if (two_pass) first.value = request.max_distance;
+
+  // The seed: last frame's winner first, its distance the first bound.
+  Impl::LastPair* last = nullptr;
+  std::uint32_t skip_i = Impl::kNoLink, skip_j = Impl::kNoLink;
+  if (two_pass && tuning_.coherence_seed) {
+    if (impl_->last.size() <= a) impl_->last.resize(a + 1);  // once per new actor pair
+    if (impl_->last[a].size() <= b) impl_->last[a].resize(b + 1);
+    last = &impl_->last[a][b];
+    const std::uint32_t i = last->i, j = last->j;
+    if (i < A.capsules.size() && j < B.capsules.size() && A.enabled[i] && B.enabled[j]) {
+      const double v = fclValue(fa.links[i], A.capsules[i], fb.links[j], B.capsules[j]);
+      ++tests;
+      if (v <= request.max_distance) first.add(v, i, j);
+      skip_i = i;
+      skip_j = j;
+    }
+  }
 
   if (mode_ == FclMode::Pairwise) {
     for (std::uint32_t i = 0; i < A.capsules.size(); ++i) {
       if (!A.enabled[i]) continue;
       for (std::uint32_t j = 0; j < B.capsules.size(); ++j) {
-        if (!B.enabled[j]) continue;
-        PairDistance p = fclPair(fa.links[i], A.capsules[i], fb.links[j], B.capsules[j]);
+        if (!B.enabled[j] || (i == skip_i && j == skip_j)) continue;
         ++tests;
+        if (two_pass) {
+          const double v = fclValue(fa.links[i], A.capsules[i], fb.links[j], B.capsules[j]);
+          if (v <= request.max_distance) first.add(v, i, j);
+          continue;
+        }
+        PairDistance p = fclPair(fa.links[i], A.capsules[i], fb.links[j], B.capsules[j]);
         p.a = {a, i};
         p.b = {b, j};
         acc.add(p);
@@ -250,7 +314,7 @@ void FclBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest& re
     }
   } else if (fa.manager && fb.manager && !A.capsules.empty() && !B.capsules.empty()) {
     BroadPhaseQuery q{A.enabled.data(), B.enabled.data(), A.capsules.data(), B.capsules.data(),
-                      &fa, &fb, a, b, &request, &acc};
+                      &fa, &fb, a, b, &request, &acc, two_pass ? &first : nullptr, skip_i, skip_j};
     // The default FCL callback stops at the first contact; this one visits every pair the
     // tree cannot prune and keeps the true minimum and the pair it came from.
     const auto callback = [](fcl::CollisionObjectd* o1, fcl::CollisionObjectd* o2, void* data,
@@ -260,21 +324,35 @@ void FclBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest& re
       const LinkTag* t2 = static_cast<const LinkTag*>(o2->getUserData());
       if (t1->actor != q.a) std::swap(t1, t2);
       const std::uint32_t i = t1->link, j = t2->link;
-      if (q.enabled_a[i] && q.enabled_b[j]) {
-        PairDistance p = fclPair(q.fa->links[i], q.caps_a[i], q.fb->links[j], q.caps_b[j]);
+      if (q.enabled_a[i] && q.enabled_b[j] && !(i == q.skip_i && j == q.skip_j)) {
         ++q.tests;
-        p.a = {q.a, i};
-        p.b = {q.b, j};
-        q.acc->add(p);
+        if (q.first_pass) {
+          const double v = fclValue(q.fa->links[i], q.caps_a[i], q.fb->links[j], q.caps_b[j]);
+          if (v <= q.request->max_distance) q.first_pass->add(v, i, j);
+        } else {
+          PairDistance p = fclPair(q.fa->links[i], q.caps_a[i], q.fb->links[j], q.caps_b[j]);
+          p.a = {q.a, i};
+          p.b = {q.b, j};
+          q.acc->add(p);
+        }
       }
       // Minimum queries tighten the threshold as the best pair improves; PerPair and PerLink
       // need every pair within max_distance.
-      threshold = pruneThreshold(q.request->type == QueryType::Minimum ? q.acc->bound()
-                                                                      : q.request->max_distance);
+      threshold = pruneThreshold(q.first_pass                               ? q.first_pass->value
+                                 : q.request->type == QueryType::Minimum ? q.acc->bound()
+                                                                         : q.request->max_distance);
       return false;  // never stop early
     };
     fa.manager->distance(fb.manager.get(), &q, callback);
-    tests = q.tests;
+    tests += q.tests;
+  }
+  if (two_pass && first.found) {
+    // The second pass: witness points, normal and parameters of the winner only.
+    PairDistance p = fclPair(fa.links[first.i], A.capsules[first.i], fb.links[first.j], B.capsules[first.j]);
+    p.a = {a, first.i};
+    p.b = {b, first.j};
+    acc.add(p);
+    if (last) *last = {first.i, first.j};
   }
   acc.finish();
   result.pair_tests = tests;

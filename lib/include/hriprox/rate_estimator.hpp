@@ -67,9 +67,12 @@ class JointRateEstimator {
   int head_ = -1;     // slot of the newest sample
   int count_ = 0;
   std::vector<double> times_;  // per slot
-  // Sample-major, [slot * channels + channel]: the estimators sweep the window once for all
-  // channels, an inner loop without branches that the compiler vectorises.
+  // Sample-major, [slot * stride_ + channel], the channels padded with zeros to whole SIMD
+  // blocks of 8: the estimators sweep the window once for all channels, in lanes.
+  std::size_t stride_ = 0;
   std::vector<double> history_;
+  std::vector<double> padded_epsilons_;  // stride_ entries, padding 1
+  std::vector<std::size_t> row_of_;      // offset in history_ of the row of each age
   std::vector<double> age_time_;      // t_newest − t_(newest − age), per age
   std::vector<double> inv_age_time_;  // its inverse
   std::vector<double> scratch_;       // per-channel working rows (bounds, sums)

@@ -85,7 +85,8 @@ struct Kernels {
                CapsuleBlock* blocks, double* summary);
 };
 
-// The fastest path this CPU supports (AVX-512F+DQ+VL, else AVX2+FMA, else SSE2).
+// The fastest path this CPU supports (AVX-512F+DQ+VL, else AVX2+FMA, else SSE2), capped by the
+// environment variable HRIPROX_SIMD (hriprox/simd.hpp).
 SimdPath bestSimdPath();
 bool isSupported(SimdPath path);
 // The kernels of one path; throws std::invalid_argument if this CPU cannot run it.

@@ -29,9 +29,22 @@ enum class FclMode {
 // s and t are recovered by projecting FCL's witness points on the capsule axes (exact: the
 // witness point of a capsule projects onto its core's closest point); the normal is the unit
 // vector between those core points.
+//
+// Minimum queries use FCL as well as we found it can be used (the fair peer of the analytic
+// backend), each part switchable to measure what it brings:
+// - two_pass: FCL distances only (no post-processing into s, t and normal) for every pair,
+//   then the full answer for the winning pair alone;
+// - coherence_seed: last frame's winning pair of this actor pair is evaluated first and its
+//   distance is the broad phase's first pruning bound (the analytic backend's temporal
+//   coherence). Answers are the same either way.
+struct FclTuning {
+  bool two_pass = true;
+  bool coherence_seed = true;
+};
+
 class FclBackend final : public ProximityBackend {
  public:
-  explicit FclBackend(FclMode mode = FclMode::Pairwise);
+  explicit FclBackend(FclMode mode = FclMode::Pairwise, FclTuning tuning = {});
   FclBackend(const FclBackend& other);
   FclBackend& operator=(const FclBackend&) = delete;
   ~FclBackend() override;
@@ -43,6 +56,7 @@ class FclBackend final : public ProximityBackend {
   // micrometre scenes lose accuracy by an absolute amount (fcl_characterization_test).
   Accuracy accuracy() const override { return Accuracy::exact(1e-12, 2e-8); }
   FclMode mode() const { return mode_; }
+  const FclTuning& tuning() const { return tuning_; }
 
  protected:
   void onActorAdded(ActorId id) override;
@@ -54,6 +68,7 @@ class FclBackend final : public ProximityBackend {
  private:
   struct Impl;
   FclMode mode_;
+  FclTuning tuning_;
   std::unique_ptr<Impl> impl_;
 };
 

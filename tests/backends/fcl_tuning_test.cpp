@@ -1,0 +1,73 @@
+// The FCL backend's Minimum query with and without its two-pass use and its temporal-coherence
+// seed: the same minimum distance frame after frame (and the same witness points when the same
+// pair wins: bones meeting at a joint can tie), the analytic backend's distance to 1e-12 m;
+// the seed does not add pair tests over a smooth trajectory.
+#include <gtest/gtest.h>
+
+#include <iostream>
+#include <limits>
+
+#include "analytic/workcell_scenes.hpp"
+#include "hriprox/analytic/analytic_backend.hpp"
+#include "hriprox/fcl/fcl_backend.hpp"
+
+namespace {
+
+using namespace hriprox;
+
+std::vector<std::string> names(char prefix, int n) {
+  std::vector<std::string> v;
+  for (int i = 0; i < n; ++i) v.push_back(std::string(1, prefix) + std::to_string(i));
+  return v;
+}
+
+TEST(FclTuning, SameAnswersAsOnePassWithoutSeedAndFewerTests) {
+  const hriprox::testing::Workcell cell(2, 2, hriprox::testing::Layout::Clustered, 3);
+  for (const FclMode mode : {FclMode::Pairwise, FclMode::BroadPhase}) {
+    std::vector<std::unique_ptr<ProximityBackend>> backends;
+    for (const FclTuning t : {FclTuning{false, false}, FclTuning{true, false}, FclTuning{true, true}})
+      backends.push_back(std::make_unique<FclBackend>(mode, t));
+    backends.push_back(std::make_unique<AnalyticBackend>());
+    std::vector<std::size_t> tests(backends.size(), 0);
+    for (auto& b : backends) {
+      for (ActorId h = 0; h < 2; ++h) ASSERT_EQ(b->addActor("human" + std::to_string(h), names('h', 18)), h);
+      for (ActorId r = 0; r < 2; ++r) ASSERT_EQ(b->addActor("robot" + std::to_string(r), names('r', 8)), 2 + r);
+    }
+    for (int k = 0; k < 300; ++k) {
+      const hriprox::testing::WorkcellFrame f = cell.frame(k);
+      std::vector<DistanceResult> results(backends.size());
+      for (std::size_t i = 0; i < backends.size(); ++i) {
+        ProximityBackend& b = *backends[i];
+        for (ActorId h = 0; h < 2; ++h) b.updateActor(h, f.humans[h]);
+        for (ActorId r = 0; r < 2; ++r) b.updateActor(2 + r, f.robots[r]);
+        DistanceRequest request;
+        request.max_distance = k % 3 == 0 ? 0.5 : std::numeric_limits<double>::infinity();  // bounded too
+        b.distance(static_cast<ActorId>(k % 2), static_cast<ActorId>(2 + (k / 2) % 2), request, results[i]);
+        tests[i] += results[i].pair_tests;
+      }
+      const DistanceResult& ref = results[0];
+      for (std::size_t i = 1; i + 1 < backends.size(); ++i) {
+        ASSERT_EQ(results[i].found, ref.found) << "frame " << k;
+        if (!ref.found) continue;
+        EXPECT_EQ(results[i].minimum.distance, ref.minimum.distance) << "frame " << k;
+        // Bones meeting at a joint can tie; the order of evaluation then picks one of them.
+        if (results[i].minimum.a.link == ref.minimum.a.link && results[i].minimum.b.link == ref.minimum.b.link) {
+          EXPECT_EQ(results[i].minimum.point_a, ref.minimum.point_a) << "frame " << k;
+          EXPECT_EQ(results[i].minimum.point_b, ref.minimum.point_b) << "frame " << k;
+        }
+      }
+      ASSERT_EQ(results.back().found, ref.found) << "frame " << k;
+      if (ref.found) {
+        EXPECT_NEAR(results.back().minimum.distance, ref.minimum.distance, 1e-12) << "frame " << k;
+      }
+    }
+    if (mode == FclMode::BroadPhase) {
+      EXPECT_LE(tests[2], tests[1]) << "the seed should prune, not add";
+    }
+    std::cout << "  " << (mode == FclMode::Pairwise ? "pairwise" : "broad phase")
+              << " pair tests over 300 frames: one pass " << tests[0] << ", two pass " << tests[1]
+              << ", two pass + seed " << tests[2] << "\n";
+  }
+}
+
+}  // namespace
