@@ -9,29 +9,31 @@
 #include <string>
 #include <string_view>
 
-// The 8-lane vectors pass between inline helpers of one file: the ABI note GCC gives for
-// 64-byte vectors on the narrower paths concerns calls across object files, which never occur.
-#pragma GCC diagnostic ignored "-Wpsabi"
-
 namespace hriprox {
 namespace detail {
 
 #pragma GCC push_options
 #pragma GCC target("avx512f,avx512dq,avx512vl,avx512cd,avx512bw,avx2,fma,bmi,bmi2,popcnt,lzcnt,prefer-vector-width=512")
 namespace avx512 {
+#define HRIPROX_VECTOR_BYTES 64
 #include "simd_kernels_impl.inc"
+#undef HRIPROX_VECTOR_BYTES
 }  // namespace avx512
 #pragma GCC pop_options
 
 #pragma GCC push_options
 #pragma GCC target("avx2,fma,bmi,bmi2,popcnt,lzcnt")
 namespace avx2 {
+#define HRIPROX_VECTOR_BYTES 32
 #include "simd_kernels_impl.inc"
+#undef HRIPROX_VECTOR_BYTES
 }  // namespace avx2
 #pragma GCC pop_options
 
 namespace sse2 {
+#define HRIPROX_VECTOR_BYTES 16
 #include "simd_kernels_impl.inc"
+#undef HRIPROX_VECTOR_BYTES
 }  // namespace sse2
 
 namespace {

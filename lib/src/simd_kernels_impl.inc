@@ -1,12 +1,12 @@
 // The core's lane loops, included once per instruction set by simd_kernels.cpp (inside a
-// namespace and a #pragma GCC target region). Written on 8-lane GCC vectors, which the
-// compiler maps to one zmm, two ymm or four xmm registers; no FMA contraction happens
-// (ISO C++ mode), so every path rounds exactly alike. No headers here: simd_kernels.cpp
-// includes them.
+// namespace and a #pragma GCC target region, with HRIPROX_VECTOR_BYTES the register width:
+// GCC vectors wider than the target's registers are lowered lane by lane, ten times slower).
+// No FMA contraction (simd_kernels.cpp is compiled with -ffp-contract=off), so every path
+// rounds exactly alike. No headers here: simd_kernels.cpp includes them.
 
-using V = double __attribute__((vector_size(64)));
-using M = long long __attribute__((vector_size(64)));  // lane masks: all ones or zero
-constexpr std::size_t kW = 8;
+using V = double __attribute__((vector_size(HRIPROX_VECTOR_BYTES)));
+using M = long long __attribute__((vector_size(HRIPROX_VECTOR_BYTES)));  // masks: all ones or zero
+constexpr std::size_t kW = HRIPROX_VECTOR_BYTES / sizeof(double);
 
 inline V load(const double* p) {
   V v;
@@ -21,12 +21,12 @@ inline bool anyLane(M m) {
   return r != 0;
 }
 
-// sin and cos of 8 angles with |x| ≤ 2^19 (see simd.hpp). k = nearest integer to x·2/π (the
+// sin and cos of kW angles with |x| ≤ 2^19 (see simd.hpp). k = nearest integer to x·2/π (the
 // 1.5·2^52 trick rounds to nearest without a rounding instruction SSE2 lacks); r = x − k·π/2
 // in three parts, the first two products exact (π/2's leading 33 and next 20 bits against
 // |k| < 2^20); then Taylor polynomials of sin and cos in r, exact to far below an ulp on
 // |r| ≤ π/4 (the first omitted terms are r^19/19! < 1e-19 and r^18/18! < 3e-18).
-inline void sinCos8(V x, V& s, V& c) {
+inline void sinCosLanes(V x, V& s, V& c) {
   constexpr double kRound = 0x1.8p52;
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
   constexpr double kPio2a = 0x1.921fb544p0;  // leading 33 bits of π/2
@@ -65,7 +65,7 @@ void sinCos(std::size_t n, const double* x, double* s, double* c) {
     else for (std::size_t k = 0; k < m; ++k) xb[k] = x[i + k];
     const V v = load(xb);
     V vs, vc;
-    sinCos8(v, vs, vc);
+    sinCosLanes(v, vs, vc);
     const M outside = ~((v <= kLimit) & (v >= -kLimit));  // also NaN
     if (m == kW && !anyLane(outside)) {
       store(s + i, vs);
@@ -80,16 +80,16 @@ void sinCos(std::size_t n, const double* x, double* s, double* c) {
 }
 
 // The end-fit sweep of the adaptive window (rate_estimator.cpp) for `blocks` blocks of 8
-// channels: history rows of `stride` doubles (channels padded to whole blocks), row_of[age]
-// the offset of the row of that age (0 = newest), inv[age] = 1 / (t_0 − t_age), for ages
-// 1 … count − 1. Per lane, the slope bounds [lower, upper] that keep every sample strictly
+// channels (kW lanes at a time): history rows of `stride` doubles (channels padded to whole
+// blocks), row_of[age] the offset of the row of that age (0 = newest), inv[age] =
+// 1 / (t_0 − t_age), for ages 1 … count − 1. Per lane, the slope bounds [lower, upper] that keep every sample strictly
 // inside the window within ε are intersected as the window grows; window n is taken when its
 // slope (y_0 − y_n)·inv[n] lies in them. best_n receives the largest window taken (0: none).
-// A block stops when every lane's interval is empty, since then no longer window is valid.
+// A group of lanes stops when every lane's interval is empty: then no longer window is valid.
 void endFit(std::size_t blocks, int count, const double* history, const std::size_t* row_of,
             const double* inv, const double* eps, double* best_n) {
   constexpr double kInf = __builtin_inf();
-  for (std::size_t b = 0; b < blocks; ++b) {
+  for (std::size_t b = 0; b < blocks * kSimdLanes / kW; ++b) {
     const std::size_t lane0 = b * kW;
     const V y0 = load(history + row_of[0] + lane0);
     const V e = load(eps + lane0);
