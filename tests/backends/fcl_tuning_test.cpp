@@ -15,9 +15,17 @@ namespace {
 
 using namespace hriprox;
 
+// prefix + number by appending: GCC 12 warns (-Wrestrict, a false positive) on string + string&&.
+std::string numbered(const char* prefix, int i) {
+  std::string s(prefix);
+  s += std::to_string(i);
+  return s;
+}
+
 std::vector<std::string> names(char prefix, int n) {
+  const char p[2] = {prefix, 0};
   std::vector<std::string> v;
-  for (int i = 0; i < n; ++i) v.push_back(std::string(1, prefix) + std::to_string(i));
+  for (int i = 0; i < n; ++i) v.push_back(numbered(p, i));
   return v;
 }
 
@@ -30,8 +38,8 @@ TEST(FclTuning, SameAnswersAsOnePassWithoutSeedAndFewerTests) {
     backends.push_back(std::make_unique<AnalyticBackend>());
     std::vector<std::size_t> tests(backends.size(), 0);
     for (auto& b : backends) {
-      for (ActorId h = 0; h < 2; ++h) ASSERT_EQ(b->addActor("human" + std::to_string(h), names('h', 18)), h);
-      for (ActorId r = 0; r < 2; ++r) ASSERT_EQ(b->addActor("robot" + std::to_string(r), names('r', 8)), 2 + r);
+      for (ActorId h = 0; h < 2; ++h) ASSERT_EQ(b->addActor(numbered("human", static_cast<int>(h)), names('h', 18)), h);
+      for (ActorId r = 0; r < 2; ++r) ASSERT_EQ(b->addActor(numbered("robot", static_cast<int>(r)), names('r', 8)), 2 + r);
     }
     for (int k = 0; k < 300; ++k) {
       const hriprox::testing::WorkcellFrame f = cell.frame(k);
