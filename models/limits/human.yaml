@@ -11,17 +11,17 @@
 # of each body part travels between two frames (distance / 10 ms; the larger side of each pair)
 #   hips 5.05, chest 5.05, neck 4.25, head 6.59, collars 4.77, upper arms 8.04,
 #   forearms 8.36, hands 8.52, thighs 2.86, shins 3.00, feet 4.46 m/s
-# (`hriprox coverage --observed` prints this table; the hips' 5 m/s are frame-to-frame jumps of
-# the capture, 2.6 m/s by central differences). The bounds below are those maxima times 1.2,
+# (`hriprox coverage --observed` prints this table; the hips' 5 m/s come from frame-to-frame
+# jumps of the capture). The bounds below are those maxima times 1.2,
 # rounded up to whole m/s, so that they hold for this capture; they are at least the published
 # figures everywhere.
 #
-# The measured-state bound is off (no max_acceleration): on the same capture the adaptive-
-# window estimate of a segment end's velocity is off by up to 1.6 m/s in 99 % of frames and
-# by 6 m/s at worst, and second differences of the positions reach 200 m/s² (99 %) and
-# 800 m/s² (worst, capture noise included), so no honest velocity_error and max_acceleration
-# make that bound tighter than the speed limit here. A tracker with a velocity sensor (e.g.
-# SaRA's 0.04 m/s uncertainty and 50 m/s²) can set both and gain when the person moves slowly.
+# The measured-state bound is off (no max_acceleration): second differences of the segment
+# ends on the same capture reach 800 m/s² (`hriprox coverage --observed`), capture noise
+# included, and the adaptive-window estimate lags on the boxer's fast motion, so no acceleration
+# and velocity_error we could vouch for make that bound tighter than the speed limit here. A
+# tracker with a velocity sensor (e.g. SaRA's 0.04 m/s uncertainty and 50 m/s²) can set both and
+# gain when the person moves slowly.
 #
 # position_noise: 4 mm, the position uncertainty of SaRA's human model (Schepp et al. 2022).
 default:                 # any bone of another skeleton: the fastest part's bound

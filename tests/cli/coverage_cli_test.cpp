@@ -16,31 +16,17 @@
 #include "hriprox/io/motion_limits.hpp"
 #include "hriprox/swept_coverage.hpp"
 #include "support/boxing_capture.hpp"
+#include "support/cli_run.hpp"
 
 namespace {
 
 namespace fs = std::filesystem;
 using namespace hriprox;
 
-const std::string kBinary = std::string(HRIPROX_BINARY_DIR) + "/tools/hriprox";
+const std::string& kBinary = hriprox::testing::kHriproxBinary;
 const std::string kSource = HRIPROX_SOURCE_DIR;
-
-struct CommandRun {
-  int status = -1;
-  std::string output;
-};
-
-CommandRun runCli(const std::string& args) {
-  CommandRun r;
-  FILE* pipe = popen(("'" + kBinary + "' " + args + " 2>&1").c_str(), "r");
-  if (!pipe) return r;
-  char buf[4096];
-  std::size_t n;
-  while ((n = fread(buf, 1, sizeof buf, pipe)) > 0) r.output.append(buf, n);
-  const int status = pclose(pipe);
-  r.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return r;
-}
+using hriprox::testing::CommandRun;
+CommandRun runCli(const std::string& args) { return hriprox::testing::runHriprox(args); }
 
 class CoverageCli : public ::testing::Test {
  protected:

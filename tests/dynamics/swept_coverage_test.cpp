@@ -7,6 +7,7 @@
 // hold every interval at 10, 20 and 50 ms.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -130,6 +131,31 @@ TEST(SweptCoverage, ReachableHoldsEveryInterval) {
     EXPECT_EQ(r.excursion_max, 0.0);
     EXPECT_GT(r.inflation_mean, p.inflation_mean);  // the price
   }
+}
+
+}  // namespace
+
+namespace {
+
+// The data models/limits/human.yaml cites: each body part's fastest frame-to-frame segment-end
+// speed (m/s, to 0.01) and the largest second difference (m/s², to 0.5).
+TEST(SweptCoverage, ObservedMotionTheLimitsCite) {
+  if (!hriprox::testing::haveBoxingToes()) GTEST_SKIP() << "no " << hriprox::testing::kBoxingToesBvh;
+  const ObservedMotion o = observedMotion(recording());
+  const Skeleton& s = *recording().skeleton;
+  const std::pair<const char*, double> parts[] = {
+      {"hips", 5.05},        {"chest", 5.05},         {"neck", 4.25},         {"head", 6.59},
+      {"right_collar", 4.77}, {"left_upper_arm", 8.04}, {"left_forearm", 8.36}, {"left_hand", 8.52},
+      {"left_thigh", 2.86},  {"left_shin", 3.00},     {"left_foot", 4.46}};
+  for (const auto& [bone, speed] : parts) {
+    const int b = s.findBone(bone);
+    ASSERT_GE(b, 0) << bone;
+    EXPECT_NEAR(o.max_speed[static_cast<std::size_t>(b)], speed, 0.005) << bone;
+  }
+  EXPECT_NEAR(*std::max_element(o.max_acceleration.begin(), o.max_acceleration.end()), 799.5, 0.5);
+  // Every shipped speed limit is at least 1.2 times what its bone does on this capture.
+  for (std::size_t b = 0; b < humanLimits().size(); ++b)
+    EXPECT_GE(humanLimits()[b].max_speed, 1.2 * o.max_speed[b]) << s.bones()[b].name;
 }
 
 }  // namespace

@@ -1,8 +1,6 @@
 // `hriprox coverage`: how well each radius model's dynamic capsules hold a real motion between
 // monitor samples (the capture at its full rate is the truth), and with --scenario how many
 // instants of real closeness the monitor misses and how long it stops.
-#include <unistd.h>
-
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -19,6 +17,7 @@
 #include "hriprox/scenario/missed_contacts.hpp"
 #include "hriprox/swept_coverage.hpp"
 #include "motion_input.hpp"
+#include "progress_bar.hpp"
 
 namespace hriprox::cli {
 namespace {
@@ -85,19 +84,6 @@ std::size_t sampleStep(double period, double frame_time) {
   return static_cast<std::size_t>(every);
 }
 
-std::function<void(std::size_t, std::size_t)> progressBar(const std::string& label) {
-  if (isatty(STDERR_FILENO) == 0) return {};
-  return [label, last = -1](std::size_t done, std::size_t total) mutable {
-    const int percent = static_cast<int>(100 * done / (total ? total : 1));
-    if (percent == last) return;
-    last = percent;
-    const int width = 30, filled = percent * width / 100;
-    std::cerr << '\r' << label << " [" << std::string(static_cast<std::size_t>(filled), '#')
-              << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << percent << "%"
-              << (done == total ? "\r\033[K" : "") << std::flush;
-  };
-}
-
 std::string modeName(RadiusModel m) { return m == RadiusModel::Paper ? "eq1" : std::string(toString(m)); }
 
 void printObserved(const std::string& source, const Recording& rec) {
@@ -160,7 +146,10 @@ void runCoverage(const CoverageArgs& args) {
       o.radius = model;
       o.bone_limits = bone_limits;
       const std::string label = modeName(model) + " @ " + std::to_string(static_cast<int>(std::lround(period * 1e3))) + " ms";
-      const CoverageStats cov = sweptCoverage(rec, every, o, progressBar(label));
+      const CoverageStats cov = [&] {  // the bar's line is cleared before the row is printed
+        ProgressBar bar(label, "frames", std::chrono::milliseconds(0));
+        return sweptCoverage(rec, every, o, bar.callback());
+      }();
       nlohmann::json j{{"mode", modeName(model)},          {"period_s", period},
                        {"intervals", cov.intervals},        {"escaped", cov.escaped},
                        {"escaped_pct", cov.escapedPercent()}, {"excursion_p99_m", cov.excursion_p99},

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "command.hpp"
+#include "progress_bar.hpp"
 #include "hriprox/backends.hpp"
 #include "hriprox/io/scenario_output.hpp"
 
@@ -30,24 +31,8 @@ bool commandWorks(const std::string& command) { return std::system((command + " 
 ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::string& backend,
                     const std::string& label) {
   scenario::ReplayOptions options;
-  const bool tty = isatty(STDERR_FILENO) != 0;
-  const auto start = std::chrono::steady_clock::now();
-  bool shown = false;
-  int last_percent = -1;
-  if (tty) {
-    options.progress = [&, start](std::size_t done, std::size_t total) {
-      if (!shown && std::chrono::steady_clock::now() - start < std::chrono::seconds(1)) return;
-      shown = true;
-      const int percent = static_cast<int>(100 * done / (total ? total : 1));
-      if (percent == last_percent && done != total) return;
-      last_percent = percent;
-      const int width = 30;
-      const int filled = percent * width / 100;
-      std::cerr << '\r' << label << " [" << std::string(static_cast<std::size_t>(filled), '#')
-                << std::string(static_cast<std::size_t>(width - filled), '.') << "] " << percent << "% (" << done
-                << "/" << total << " frames)" << std::flush;
-    };
-  }
+  ProgressBar bar(label, "frames");
+  options.progress = bar.callback();
   scenario::ReplayEngine engine(std::move(sc), makeBackend(backend), std::move(options));
   ReplayRun run;
   run.capsules = io::beginCapsuleTrace(engine);
@@ -56,7 +41,6 @@ ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::str
     io::recordCapsules(engine, run.capsules);
   }
   run.result = engine.takeResult();
-  if (shown) std::cerr << "\r\033[K" << std::flush;
   return run;
 }
 
