@@ -18,7 +18,8 @@ namespace {
 
 using namespace hriprox;
 
-scenario::MissedContacts run(const scenario::Scenario& sc, RadiusModel model, double period) {
+scenario::MissedContacts run(const scenario::Scenario& sc, const scenario::ReplayResult& truth, RadiusModel model,
+                             double period) {
   scenario::MissedContactOptions o;
   o.truth_period = 0.01;
   o.monitor_period = period;
@@ -27,7 +28,7 @@ scenario::MissedContacts run(const scenario::Scenario& sc, RadiusModel model, do
   for (const scenario::ActorSpec& a : sc.actors)
     o.human_bone_limits.push_back(a.kind == scenario::ActorKind::Human ? io::limitsForBones(table, *a.skeleton)
                                                                        : std::vector<MotionLimits>{});
-  return scenario::missedContacts(sc, o, [] { return makeBackend("analytic"); });
+  return scenario::missedContacts(sc, truth, o, [] { return makeBackend("analytic"); });
 }
 
 // The README's missed-contacts table, at the precision it quotes.
@@ -43,8 +44,10 @@ TEST(MissedContacts, AssemblyTask) {
                       {RadiusModel::Paper, 0, 13.6},
                       {RadiusModel::Conservative, 0, 13.65},
                       {RadiusModel::Reachable, 0, 54.25}};
+  // One truth run serves every model; the convenience overload runs both and agrees.
+  const scenario::ReplayResult truth = scenario::replayTruth(*sc, 0.01, [] { return makeBackend("analytic"); });
   for (const Row& row : rows) {
-    const scenario::MissedContacts m = run(*sc, row.model, 0.05);
+    const scenario::MissedContacts m = run(*sc, truth, row.model, 0.05);
     std::printf("%-12s instants %zu below %zu missed %zu (worst %.1f mm, first at %.2f s) stop %.2f s, min real %.3f m\n",
                 std::string(toString(row.model)).c_str(), m.instants, m.below, m.missed, 1e3 * m.worst_missed,
                 m.first_missed_time, m.stop_time, m.min_true_distance);
@@ -56,6 +59,14 @@ TEST(MissedContacts, AssemblyTask) {
     EXPECT_EQ(m.missed, row.missed) << "first at " << m.first_missed_time << " s";
     EXPECT_NEAR(m.stop_time, row.stop_s, 0.025);
   }
+  scenario::MissedContactOptions o;
+  o.monitor_period = 0.05;
+  const scenario::MissedContacts both = scenario::missedContacts(*sc, o, [] { return makeBackend("analytic"); });
+  EXPECT_EQ(both.missed, 0u);
+  EXPECT_NEAR(both.stop_time, 13.6, 0.025);
+  // A truth of another rate is refused.
+  o.truth_period = 0.02;
+  EXPECT_THROW(scenario::missedContacts(*sc, truth, o, [] { return makeBackend("analytic"); }), InputError);
 }
 
 TEST(MissedContacts, PeriodsMustAlign) {

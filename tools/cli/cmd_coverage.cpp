@@ -128,10 +128,18 @@ void runCoverage(const CoverageArgs& args) {
   const bool strict = !args.limits.empty() || io::sourceKind(args.motion.source) != io::SourceKind::Bvh;
   const std::vector<MotionLimits> bone_limits = io::limitsForBones(table, *rec.skeleton, strict);
 
+  // With --scenario: the humans' limits and the truth run, the same for every mode and period.
   std::shared_ptr<scenario::Scenario> sc;
+  std::vector<std::vector<MotionLimits>> human_limits;
+  scenario::ReplayResult truth;
+  const scenario::BackendFactory backend = [name = args.backend] { return makeBackend(name); };
   if (!args.scenario.empty()) {
     sc = std::make_shared<scenario::Scenario>(*io::readScenario(args.scenario));
     if (sc->checks.empty()) throw InputError(args.scenario, 0, "checks", "at least one monitored robot for --scenario");
+    for (const scenario::ActorSpec& a : sc->actors)
+      human_limits.push_back(a.kind == scenario::ActorKind::Human ? io::limitsForBones(table, *a.skeleton, true)
+                                                                  : std::vector<MotionLimits>{});
+    truth = scenario::replayTruth(*sc, rec.frame_time, backend);
   }
 
   nlohmann::json modes = nlohmann::json::array();
@@ -163,11 +171,8 @@ void runCoverage(const CoverageArgs& args) {
         mo.human_radius = model;
         mo.reaction_time = args.reaction_time;
         mo.max_acceleration = args.max_acceleration;
-        for (const scenario::ActorSpec& a : sc->actors)
-          mo.human_bone_limits.push_back(a.kind == scenario::ActorKind::Human ? io::limitsForBones(table, *a.skeleton, true)
-                                                                               : std::vector<MotionLimits>{});
-        const std::string backend = args.backend;
-        const scenario::MissedContacts mc = scenario::missedContacts(*sc, mo, [&backend] { return makeBackend(backend); });
+        mo.human_bone_limits = human_limits;
+        const scenario::MissedContacts mc = scenario::missedContacts(*sc, truth, mo, backend);
         j["missed_instants"] = mc.missed;
         j["stop_time_s"] = mc.stop_time;
         j["instants"] = mc.instants;

@@ -19,7 +19,25 @@ ReplayResult run(std::shared_ptr<const Scenario> sc, const BackendFactory& backe
 
 }  // namespace
 
+ReplayResult replayTruth(const Scenario& scenario, double truth_period, const BackendFactory& backend) {
+  if (!(std::isfinite(truth_period) && truth_period > 0.0))
+    throw InputError(scenario.source, 0, "truth_period", "a finite period > 0 s");
+  auto truth = std::make_shared<Scenario>(scenario);
+  truth->period = truth_period;
+  for (ActorSpec& a : truth->actors) {
+    a.tracker.period = truth_period;
+    a.tracker.radius = RadiusModel::Static;
+    a.noise_angular = a.noise_linear = 0.0;
+  }
+  return run(truth, backend);
+}
+
 MissedContacts missedContacts(const Scenario& scenario, const MissedContactOptions& options,
+                              const BackendFactory& backend) {
+  return missedContacts(scenario, replayTruth(scenario, options.truth_period, backend), options, backend);
+}
+
+MissedContacts missedContacts(const Scenario& scenario, const ReplayResult& real, const MissedContactOptions& options,
                               const BackendFactory& backend) {
   if (!(std::isfinite(options.truth_period) && options.truth_period > 0.0))
     throw InputError(scenario.source, 0, "truth_period", "a finite period > 0 s");
@@ -31,14 +49,6 @@ MissedContacts missedContacts(const Scenario& scenario, const MissedContactOptio
     throw InputError(scenario.source, 0, "monitor_period",
                      "a whole multiple of the truth period " + std::to_string(options.truth_period) + " s");
 
-  // The truth: every actor's real surface (static radii, no measurement noise) at full rate.
-  auto truth = std::make_shared<Scenario>(scenario);
-  truth->period = options.truth_period;
-  for (ActorSpec& a : truth->actors) {
-    a.tracker.period = options.truth_period;
-    a.tracker.radius = RadiusModel::Static;
-    a.noise_angular = a.noise_linear = 0.0;
-  }
   // The monitor as deployed, with the radius model under study on the humans.
   auto watched = std::make_shared<Scenario>(scenario);
   watched->period = options.monitor_period;
@@ -52,7 +62,9 @@ MissedContacts missedContacts(const Scenario& scenario, const MissedContactOptio
     a.tracker.limits = options.human_limits;
     a.tracker.bone_limits = i < options.human_bone_limits.size() ? options.human_bone_limits[i] : std::vector<MotionLimits>{};
   }
-  const ReplayResult real = run(truth, backend);
+  if (std::abs(real.period - options.truth_period) > 1e-12 * options.truth_period ||
+      real.monitor_names.size() != scenario.checks.size())
+    throw InputError(scenario.source, 0, "truth", "the truth run of this scenario at the truth period (replayTruth)");
   const ReplayResult mon = run(watched, backend);
 
   MissedContacts out;

@@ -14,6 +14,7 @@
 
 #include "hriprox/actor_tracker.hpp"
 #include "hriprox/proximity_backend.hpp"
+#include "hriprox/scenario/replay.hpp"
 #include "hriprox/scenario/scenario.hpp"
 
 namespace hriprox::scenario {
@@ -42,8 +43,17 @@ struct MissedContacts {
 
 using BackendFactory = std::function<std::unique_ptr<ProximityBackend>()>;
 
+// The truth run: every actor's real surface (static radii, no measurement noise) at
+// `truth_period`, open loop. It does not depend on the radius model under study, so one run
+// serves every model and monitor period.
+ReplayResult replayTruth(const Scenario& scenario, double truth_period, const BackendFactory& backend);
+
 // Throws InputError when the periods are not positive or the monitor period is not a whole
-// multiple of the truth period (to 1e-9 relative), or the scenario is invalid.
+// multiple of the truth period (to 1e-9 relative), or the scenario is invalid. `truth` is
+// replayTruth(scenario, options.truth_period, ...).
+MissedContacts missedContacts(const Scenario& scenario, const ReplayResult& truth, const MissedContactOptions& options,
+                              const BackendFactory& backend);
+// Both runs.
 MissedContacts missedContacts(const Scenario& scenario, const MissedContactOptions& options,
                               const BackendFactory& backend);
 
