@@ -16,12 +16,18 @@ option(HRIPROX_BUILD_TOOLS "Build the hriprox command line" ON)
 option(HRIPROX_WITH_FCL "Build the FCL capsule backend" ON)
 option(HRIPROX_WITH_BULLET "Build the Bullet sphere-set backend" ON)
 option(HRIPROX_BUILD_FUZZERS "Build the libFuzzer targets (clang)" OFF)
+option(HRIPROX_WITH_TESTING "Build hriprox::testing, the backend conformance suite and exact reference cases (GoogleTest, GMP)" ON)
 
 # The tests, the benchmarks and the command line compare all backends: they need both.
 if(NOT (HRIPROX_WITH_FCL AND HRIPROX_WITH_BULLET) AND (HRIPROX_BUILD_TESTS OR HRIPROX_BUILD_BENCH OR HRIPROX_BUILD_TOOLS))
   message(FATAL_ERROR "hriprox: the tests, benchmarks and command line need both the FCL and the Bullet backend; "
                       "with HRIPROX_WITH_FCL or HRIPROX_WITH_BULLET off, configure with "
                       "-DHRIPROX_BUILD_TESTS=OFF -DHRIPROX_BUILD_BENCH=OFF -DHRIPROX_BUILD_TOOLS=OFF (libraries only)")
+endif()
+
+if(NOT HRIPROX_WITH_TESTING AND (HRIPROX_BUILD_TESTS OR HRIPROX_BUILD_TOOLS))
+  message(FATAL_ERROR "hriprox: the tests and the command line (hriprox cases, distance --check) use hriprox::testing; "
+                      "configure with -DHRIPROX_WITH_TESTING=ON or without them")
 endif()
 
 include(GNUInstallDirs)

@@ -6,7 +6,7 @@
 
 #include "analytic/workcell_scenes.hpp"
 #include "hriprox/backends.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace {
 

@@ -8,7 +8,7 @@
 #include "hriprox/backends.hpp"
 #include "hriprox/fcl/fcl_backend.hpp"
 #include "hriprox/signed_distance.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace {
 

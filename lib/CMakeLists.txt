@@ -16,3 +16,8 @@ endif()
 # The core's SIMD loops: no FMA contraction, so that the AVX-512, AVX2 and SSE2 paths round
 # alike and a result does not depend on the machine (simd.hpp).
 set_source_files_properties(src/simd_kernels.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off")
+
+# hriprox::testing — the backend conformance suite and exact reference cases (GoogleTest, GMP).
+if(HRIPROX_WITH_TESTING AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/testing/CMakeLists.txt)
+  add_subdirectory(testing)
+endif()

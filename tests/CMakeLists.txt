@@ -5,7 +5,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(hriprox_test_support INTERFACE)
-target_link_libraries(hriprox_test_support INTERFACE hriprox::backends hriprox::io GTest::gtest GTest::gtest_main)
+target_link_libraries(hriprox_test_support INTERFACE hriprox::backends hriprox::io hriprox::testing GTest::gtest GTest::gtest_main)
 foreach(_opt ompl)
   if(TARGET hriprox_${_opt})
     target_link_libraries(hriprox_test_support INTERFACE hriprox::${_opt})

@@ -1,7 +1,8 @@
 # install_consumer: `cmake --install` of this build into a temporary prefix, then a tiny
-# project (tests/consumer) that does find_package(hriprox) and links hriprox::core,
-# hriprox::analytic and hriprox::backends is configured, built and run against it. Installs the
-# already-built tree; nothing of hriprox is rebuilt.
+# project (tests/consumer) that does find_package(hriprox), links hriprox::core,
+# hriprox::analytic, hriprox::backends and hriprox::io, and runs the installed conformance
+# suite (hriprox::testing) on a backend of its own, is configured, built and run against it.
+# Installs the already-built tree; nothing of hriprox is rebuilt.
 add_test(NAME install_consumer
   COMMAND ${CMAKE_COMMAND}
     -DHRIPROX_BUILD_DIR=${PROJECT_BINARY_DIR}

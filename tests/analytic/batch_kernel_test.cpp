@@ -9,11 +9,11 @@
 #include <random>
 #include <vector>
 
-#include "backends/backend_cases.hpp"
+#include "hriprox/testing/peer_cases.hpp"
 #include "hriprox/analytic/batch_kernel.hpp"
 #include "hriprox/analytic/capsule_set.hpp"
 #include "hriprox/signed_distance.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace hriprox {
 namespace {

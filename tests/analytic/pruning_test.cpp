@@ -14,7 +14,7 @@
 #include "analytic/workcell_scenes.hpp"
 #include "hriprox/analytic/analytic_backend.hpp"
 #include "hriprox/backends.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace hriprox {
 namespace {

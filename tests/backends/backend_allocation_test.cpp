@@ -16,7 +16,7 @@
 
 #include "hriprox/backends.hpp"
 #include "support/allocation_counter.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 static std::atomic<long> g_bullet_allocations{0};
 

@@ -16,7 +16,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/model_file.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace hriprox {
 namespace {

@@ -31,10 +31,10 @@
 #include <functional>
 #include <random>
 
-#include "backends/backend_cases.hpp"
 #include "backends/quad_reference.hpp"
 #include "hriprox/backends.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
+#include "hriprox/testing/reference_cases.hpp"
 
 namespace hriprox {
 namespace {
@@ -151,7 +151,7 @@ double worstError(const std::string& backend_name, const DegenerateClass& cls, i
     backend->updateActor(y, std::span(&b, 1));
     backend->distance(x, y, {}, res);
     EXPECT_TRUE(res.found);
-    const double scale = testing::caseScale(a, b);
+    const double scale = testing::sceneScale(a, b);
     const double err = std::abs(res.minimum.distance - testing::quadCapsuleDistance(a, b)) / scale;
     EXPECT_TRUE(std::isfinite(err)) << cls.name << " instance " << i;
     worst = std::max(worst, err);

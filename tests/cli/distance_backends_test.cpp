@@ -13,7 +13,7 @@
 
 #include "hriprox/bullet/sphere_covering.hpp"
 #include "hriprox/signed_distance.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace hriprox {
 namespace {

@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "core/degenerate_scenes.hpp"
-#include "support/exact_reference.hpp"
+#include "hriprox/testing/degenerate_scenes.hpp"
+#include "hriprox/testing/exact_reference.hpp"
 
 namespace hriprox {
 namespace {

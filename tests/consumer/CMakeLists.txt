@@ -1,6 +1,6 @@
 # A project outside hriprox that uses only its installed CMake package: find_package(hriprox),
-# then link the kernel, the analytic backend, the backend registry and the readers, and load
-# the installed model files. Built and run by the
+# then link the kernel, the analytic backend, the backend registry and the readers, load the
+# installed model files, and run the installed conformance suite on a backend of its own. Built and run by the
 # install_consumer test (tests/install_consumer.cmake).
 cmake_minimum_required(VERSION 3.25)
 project(hriprox_consumer LANGUAGES CXX)
@@ -17,4 +17,11 @@ if(TARGET hriprox::ompl)
   add_executable(hriprox_consumer_ompl ompl_main.cpp)
   target_link_libraries(hriprox_consumer_ompl PRIVATE hriprox::ompl hriprox::backends hriprox::io)
   target_compile_definitions(hriprox_consumer_ompl PRIVATE MODELS_DIR="${hriprox_MODELS_DIR}")
+endif()
+
+# A backend of its own, run through the installed conformance suite (hriprox::testing).
+if(TARGET hriprox::testing)
+  find_package(GTest REQUIRED)
+  add_executable(hriprox_consumer_conformance toy_backend_conformance.cpp)
+  target_link_libraries(hriprox_consumer_conformance PRIVATE hriprox::testing GTest::gtest_main)
 endif()

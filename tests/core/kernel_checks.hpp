@@ -9,7 +9,7 @@
 #include <limits>
 
 #include "hriprox/signed_distance.hpp"
-#include "support/exact_reference.hpp"
+#include "hriprox/testing/exact_reference.hpp"
 
 namespace hriprox::testing {
 

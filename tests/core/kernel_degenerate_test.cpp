@@ -10,7 +10,7 @@
 #include <string>
 #include <tuple>
 
-#include "core/degenerate_scenes.hpp"
+#include "hriprox/testing/degenerate_scenes.hpp"
 #include "core/kernel_checks.hpp"
 #include "hriprox/segment_distance.hpp"
 #include "hriprox/signed_distance.hpp"

@@ -10,10 +10,10 @@
 #include <random>
 #include <string>
 
-#include "core/degenerate_scenes.hpp"
+#include "hriprox/testing/degenerate_scenes.hpp"
 #include "core/kernel_checks.hpp"
 #include "hriprox/signed_distance.hpp"
-#include "support/random_scenes.hpp"
+#include "hriprox/testing/random_scenes.hpp"
 
 namespace hriprox {
 namespace {

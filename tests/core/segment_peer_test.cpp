@@ -7,7 +7,7 @@
 #include <limits>
 
 #include "hriprox/segment_distance.hpp"
-#include "support/exact_reference.hpp"
+#include "hriprox/testing/exact_reference.hpp"
 
 namespace hriprox {
 namespace {

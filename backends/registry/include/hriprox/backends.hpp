@@ -22,13 +22,16 @@ namespace hriprox {
 // (tests/backends/backend_suite_test.cpp):
 //   backend            kind          relative  absolute  slack per link      primitives per link
 //   analytic           exact         1e-14     0         0                   1 capsule
-//   fcl                exact         1e-12     2e-8 m    0                   1 capsule
-//   fcl_broadphase     exact         1e-12     2e-8 m    0                   1 capsule
+//   fcl                exact         5e-8      5e-7 m    0                   1 capsule
+//   fcl_broadphase     exact         5e-8      5e-7 m    0                   1 capsule
 //   bullet             conservative  1e-12     0         covering excess     spheres_per_link (4)
 //   bullet_2380        conservative  1e-12     0         covering excess     the model's count
 //   bullet_1886        conservative  1e-12     0         covering excess     the model's count
-// FCL's absolute term: its segment routine compares with absolute epsilons, so nearly parallel
-// segments and micrometre scenes lose up to ~1e-8 m (fcl_characterization_test). A covering's
+// FCL's segment routine compares with absolute epsilons: on nearly parallel, crossing,
+// shared-end and touching segments it is off by up to 1.3e-8 of the scale at 1e3 m and by up
+// to 1.0e-7 m at 1e-6 m (worst of 24 400 exact reference cases, `hriprox distance --check`;
+// the contract leaves a factor 4), though within 1e-14 of the scale on generic pairs at
+// metre scale (fcl_characterization_test). A covering's
 // excess is R − r of its k spheres (hriprox/bullet/sphere_covering.hpp).
 struct BackendOptions {
   // Bullet sphere-set backends: spheres per link when covering each capsule (0 = default, 4;

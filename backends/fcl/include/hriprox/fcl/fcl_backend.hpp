@@ -51,10 +51,10 @@ class FclBackend final : public ProximityBackend {
 
   std::string_view name() const override;
   std::unique_ptr<ProximityBackend> clone() const override;
-  // Exact within 1e-12 of the scene scale plus 2e-8 m: FCL's segment routine compares squared
-  // lengths and determinants with absolute epsilons, so nearly parallel segments and
-  // micrometre scenes lose accuracy by an absolute amount (fcl_characterization_test).
-  Accuracy accuracy() const override { return Accuracy::exact(1e-12, 2e-8); }
+  // Exact within 5e-8 of the scene scale plus 5e-7 m: FCL's segment routine compares squared
+  // lengths and determinants with absolute epsilons, so nearly parallel, crossing and
+  // shared-end segments lose accuracy (measured in hriprox/backends.hpp's table).
+  Accuracy accuracy() const override { return Accuracy::exact(5e-8, 5e-7); }
   FclMode mode() const { return mode_; }
   const FclTuning& tuning() const { return tuning_; }
 

@@ -1,5 +1,7 @@
-// Shared cases of the backend suite: peer capsule/sphere cases with their published answers
-// (reference/peer_cases.md: FCL, coal, Drake, Tesseract tests), as world-frame capsules.
+// Peer capsule/sphere cases with their published answers, as world-frame capsules: from the
+// test suites of FCL (test/test_fcl_capsule_capsule.cpp, test_fcl_sphere_sphere.cpp, ...),
+// coal (test/capsule_capsule.cpp, test/security_margin.cpp), Drake and Tesseract; the ids
+// (CC…, SP…, SC…) are those of the compilation the values were checked against.
 #pragma once
 
 #include <algorithm>
@@ -97,11 +99,6 @@ inline std::vector<PeerCase> peerCases() {
   c.push_back({"SC8 reversible", sphereAt(5, V(-7.5, 0, 0)), fclCapsule(5, 10, V(7.5, 0, 0)), 5, true,
                V(-2.5, 0, 0), V(2.5, 0, 0)});
   return c;
-}
-
-inline double caseScale(const Capsule& a, const Capsule& b) {
-  return std::max({a.a.cwiseAbs().maxCoeff(), a.b.cwiseAbs().maxCoeff(), b.a.cwiseAbs().maxCoeff(),
-                   b.b.cwiseAbs().maxCoeff(), a.radius, b.radius, a.length(), b.length()});
 }
 
 }  // namespace hriprox::testing
