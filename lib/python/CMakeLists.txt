@@ -68,12 +68,20 @@ execute_process(COMMAND ${Python3_EXECUTABLE} -c
 set(HRIPROX_PYTHON_INSTALL_DIR ${_site} CACHE STRING "Install directory of the Python package, relative to the prefix")
 
 file(GLOB _py_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+# hriprox.testing (the exact reference cases) exists when hriprox::testing is built.
+if(NOT TARGET hriprox::testing)
+  list(FILTER _py_src EXCLUDE REGEX "/testing\\.cpp$")
+endif()
 # NO_EXTRAS: no link-time optimisation (slow to link, and its serial-LTRANS note is a warning).
 pybind11_add_module(hriprox_python MODULE NO_EXTRAS ${_py_src})
 set_target_properties(hriprox_python PROPERTIES OUTPUT_NAME _hriprox
   LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/hriprox)
 target_link_libraries(hriprox_python PRIVATE hriprox::backends hriprox::io Python3::NumPy)
 target_compile_definitions(hriprox_python PRIVATE HRIPROX_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+if(TARGET hriprox::testing)
+  target_link_libraries(hriprox_python PRIVATE hriprox::testing)
+  target_compile_definitions(hriprox_python PRIVATE HRIPROX_PYTHON_TESTING)
+endif()
 hriprox_warnings(hriprox_python)
 
 # The pure-Python part of the package, copied next to the extension.

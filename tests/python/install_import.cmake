@@ -22,6 +22,8 @@ robot = service.add_robot("pa10", arm)
 service.add_obstacle("ball", hriprox.Capsule([1, 0, 0.5], [1, 0, 0.5], 0.1))
 d = service.clearance(robot, [0.0] * arm.dof)["distance"]
 assert 0.0 < d < 1.0, d
+cases = hriprox.testing.cases(classes=["touching"], scales=[1.0], count=2)  # hriprox::testing, GMP
+assert cases["distance"].shape == (2,), cases
 print("hriprox", hriprox.__file__, "models", hriprox.models_dir(), "clearance", d)
 ]=])
 execute_process(COMMAND ${CMAKE_COMMAND} -E env --unset=PYTHONPATH PYTHONPATH=${prefix}/${SITE_DIR} PYTHONNOUSERSITE=1

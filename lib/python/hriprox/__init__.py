@@ -24,3 +24,8 @@ def models_dir():
 
 
 __all__.append("models_dir")
+
+from . import _hriprox as _native  # noqa: E402
+
+if hasattr(_native, "_testing"):  # built with hriprox::testing (HRIPROX_WITH_TESTING)
+    from . import testing  # noqa: E402,F401  hriprox.testing.cases: the exact reference cases

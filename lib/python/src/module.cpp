@@ -67,4 +67,7 @@ PYBIND11_MODULE(_hriprox, m) {
   hriprox::python::bindTracking(m);
   hriprox::python::bindService(m);
   hriprox::python::bindScenarios(m);
+#ifdef HRIPROX_PYTHON_TESTING
+  hriprox::python::bindTesting(m);
+#endif
 }
