@@ -103,7 +103,7 @@ void PipelineTrackers(benchmark::State& state, RateEstimator estimator) {
   const Scene& sc = scene();
   TrackerOptions o;
   o.estimator = estimator;
-  o.period = kPeriod;
+  o.radius.period = kPeriod;
   ActorTracker h(sc.human, o), r(sc.robot, o);
   double t = 0.0;
   int k = 0;
@@ -123,7 +123,7 @@ void Pipeline18x8(benchmark::State& state, const std::string& backend_name, bool
   const Scene& sc = recorded ? recordedScene() : scene();
   const int frames = static_cast<int>(sc.human_motion.q.size());
   TrackerOptions o;
-  o.period = kPeriod;  // adaptive window, ε = 0.0052, 32 samples, eq. 1 radii
+  o.radius.period = kPeriod;  // adaptive window, ε = 0.0052, 32 samples, eq. 1 radii
   ActorTracker h(sc.human, o), r(sc.robot, o);
   auto backend = makeBackend(backend_name);
   const ActorId hid = backend->addActor("human", boneNames(*sc.human));

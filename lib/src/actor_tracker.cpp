@@ -1,5 +1,6 @@
 #include "hriprox/actor_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -9,16 +10,6 @@
 #include "hriprox/forward_kinematics.hpp"
 
 namespace hriprox {
-
-std::string_view toString(FrameStatus status) {
-  switch (status) {
-    case FrameStatus::Accepted: return "accepted";
-    case FrameStatus::NonFinite: return "non-finite value in the frame";
-    case FrameStatus::WrongSize: return "wrong number of joint coordinates";
-    case FrameStatus::TimeNotIncreasing: return "timestamp not later than the previous frame";
-  }
-  return "?";
-}
 
 namespace {
 
@@ -36,24 +27,19 @@ std::vector<double> coordinateEpsilons(const Skeleton& skeleton, const TrackerOp
   return std::vector<double>(n, o.epsilon);
 }
 
-RadiusOptions radiusOptions(const TrackerOptions& o) {
-  RadiusOptions r;
-  r.model = o.radius;
-  r.period = o.period;
-  r.reaction_time = o.reaction_time;
-  r.max_acceleration = o.max_acceleration;
-  r.limits = o.limits;
-  validate(r);
-  return r;
+const TrackerOptions& validated(const TrackerOptions& o) {
+  validate(o.radius);
+  if (!(o.max_link_speed > 0.0)) throw InputError("", 0, "max_link_speed", "a speed bound > 0 m/s (or infinity)");
+  return o;
 }
 
 // The Reachable limits of every bone.
 std::vector<MotionLimits> boneLimits(const Skeleton& skeleton, const TrackerOptions& o) {
   const std::size_t n = skeleton.bones().size();
-  if (o.radius != RadiusModel::Reachable) return std::vector<MotionLimits>(n, o.limits);  // unused
+  if (o.radius.model != RadiusModel::Reachable) return std::vector<MotionLimits>(n, o.radius.limits);  // unused
   if (o.bone_limits.empty()) {
-    validate(o.limits, "limits");
-    return std::vector<MotionLimits>(n, o.limits);
+    validate(o.radius.limits, "limits");
+    return std::vector<MotionLimits>(n, o.radius.limits);
   }
   if (o.bone_limits.size() != n)
     throw InputError("", 0, "bone_limits",
@@ -74,10 +60,10 @@ const Skeleton& checked(const std::shared_ptr<const Skeleton>& skeleton) {
 struct ActorTracker::Impl {
   std::shared_ptr<const Skeleton> skeleton;
   TrackerOptions options;
-  RadiusOptions radius;
-  std::vector<MotionLimits> limits;  // per bone
+  std::vector<MotionLimits> limits;  // per bone (Reachable)
   JointRateEstimator estimator;
   double time = std::numeric_limits<double>::quiet_NaN();
+  double age = 0.0;  // s, of the current capsules (setDataAge)
   bool has_frame = false;
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   NodeVelocity base_velocity;
@@ -92,8 +78,7 @@ struct ActorTracker::Impl {
 
   Impl(std::shared_ptr<const Skeleton> s, TrackerOptions o)
       : skeleton(std::move(s)),
-        options(std::move(o)),
-        radius(radiusOptions(options)),
+        options(validated(o)),
         limits(boneLimits(checked(skeleton), options)),
         estimator(options.estimator, coordinateEpsilons(checked(skeleton), options), options.max_window) {
     const Skeleton& sk = *skeleton;
@@ -145,6 +130,22 @@ struct ActorTracker::Impl {
     const Eigen::AngleAxisd turn(Eigen::Matrix3d(new_base.linear() * base.linear().transpose()));
     base_velocity.angular = turn.axis() * (turn.angle() / dt);
   }
+
+  void updateRadii() {
+    for (std::size_t k = 0; k < capsules.size(); ++k)
+      capsules[k].radius = dynamicRadius(options.radius, surface_radii[k], speeds[k], angular[k].norm(), limits[k], age);
+  }
+
+  // Finite speeds and capsules: what the monitor and the backend may trust.
+  bool outputsFinite() const {
+    for (std::size_t k = 0; k < capsules.size(); ++k) {
+      const Capsule& c = capsules[k];
+      if (!(std::isfinite(speeds[k]) && std::isfinite(c.radius) && c.a.allFinite() && c.b.allFinite() &&
+            angular[k].allFinite()))
+        return false;
+    }
+    return true;
+  }
 };
 
 ActorTracker::ActorTracker(std::shared_ptr<const Skeleton> skeleton, TrackerOptions options)
@@ -159,22 +160,24 @@ ActorTracker::ActorTracker(ActorTracker&&) noexcept = default;
 ActorTracker& ActorTracker::operator=(ActorTracker&&) noexcept = default;
 ActorTracker::~ActorTracker() = default;
 
-FrameStatus ActorTracker::push(double time, std::span<const double> q, const Eigen::Isometry3d& base) {
+Status ActorTracker::push(double time, std::span<const double> q, const Eigen::Isometry3d& base) {
   Impl& s = *impl_;
   const Skeleton& sk = *s.skeleton;
-  if (q.size() != sk.coordinateCount()) return FrameStatus::WrongSize;
-  if (!std::isfinite(time) || !base.matrix().allFinite()) return FrameStatus::NonFinite;
+  if (q.size() != sk.coordinateCount()) return Status::WrongSize;
+  if (!std::isfinite(time) || !base.matrix().allFinite()) return Status::NonFinite;
   for (const double v : q)
-    if (!std::isfinite(v)) return FrameStatus::NonFinite;
-  if (s.has_frame && !(time > s.time)) return FrameStatus::TimeNotIncreasing;
+    if (!std::isfinite(v)) return Status::NonFinite;
+  if (!sk.withinLimits(q)) return Status::OutOfLimits;
+  if (s.has_frame && !(time > s.time)) return Status::BadTimestamp;
 
-  // Nothing below can fail: the frame is valid and every buffer has its size.
+  // The frame is valid and every buffer has its size: nothing below throws.
   s.unwrap(q);
   s.estimator.push(time, s.q);
   s.updateBaseVelocity(time, base);
   s.time = time;
   s.base = base;
   s.has_frame = true;
+  s.age = 0.0;
 
   forwardKinematics(sk, s.q, base, s.poses);
   propagateVelocities(sk, s.q, s.estimator.rates(), base, s.base_velocity, s.poses, s.node_velocities);
@@ -184,9 +187,36 @@ FrameStatus ActorTracker::push(double time, std::span<const double> q, const Eig
     const BoneVelocity& v = s.bone_velocities[k];
     s.speeds[k] = v.speed;
     s.angular[k] = v.angular;
-    s.capsules[k].radius = dynamicRadius(s.radius, s.surface_radii[k], v.speed, v.angular.norm(), s.limits[k]);
   }
-  return FrameStatus::Accepted;
+  s.updateRadii();
+  // Finite input can still overflow (a coordinate of 1e300 m, a denormal Δt): refuse it and
+  // start afresh rather than hand on infinite capsules.
+  if (!s.outputsFinite()) {
+    reset();
+    return Status::NonFinite;
+  }
+  for (const double v : s.speeds)
+    if (!(v <= s.options.max_link_speed)) return Status::Implausible;
+  return Status::Ok;
+}
+
+void ActorTracker::setDataAge(double age) {
+  Impl& s = *impl_;
+  if (!(std::isfinite(age) && age >= 0.0)) throw InputError("", 0, "age", "a finite data age >= 0 s");
+  if (age == s.age) return;
+  s.age = age;
+  if (s.has_frame) s.updateRadii();
+}
+
+double ActorTracker::dataAge() const { return impl_->age; }
+
+double ActorTracker::maxLinkSpeed() const {
+  double best = 0.0;
+  for (const double v : impl_->speeds) {
+    if (std::isnan(v)) return v;  // never masked by a later finite speed
+    best = std::max(best, v);
+  }
+  return best;
 }
 
 void ActorTracker::reset() {
@@ -195,6 +225,11 @@ void ActorTracker::reset() {
   s.has_frame = false;
   s.time = std::numeric_limits<double>::quiet_NaN();
   s.base_velocity = NodeVelocity{};
+  s.age = 0.0;
+  // Nothing of the forgotten frames is left to trust: speeds and radii back to rest.
+  std::fill(s.speeds.begin(), s.speeds.end(), 0.0);
+  for (Eigen::Vector3d& w : s.angular) w.setZero();
+  for (std::size_t k = 0; k < s.capsules.size(); ++k) s.capsules[k].radius = s.surface_radii[k];
 }
 
 bool ActorTracker::warmedUp() const { return impl_->estimator.samples() >= 2; }

@@ -53,25 +53,25 @@ void validate(const MotionLimits& l, std::string_view field) {
 double radiusHorizon(const RadiusOptions& options, double age) {
   switch (options.model) {
     case RadiusModel::Static: return 0.0;
-    case RadiusModel::Paper: return options.period;
-    case RadiusModel::Conservative: return options.period + options.reaction_time;
+    case RadiusModel::Paper: return options.period + age;
+    case RadiusModel::Conservative:
     case RadiusModel::Reachable: return options.period + options.reaction_time + age;
   }
   return options.period;
 }
 
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
-                     double angular_speed) {
-  return dynamicRadius(options, surface_radius, link_speed, angular_speed, options.limits);
+                     double angular_speed, double age) {
+  return dynamicRadius(options, surface_radius, link_speed, angular_speed, options.limits, age);
 }
 
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
                      double angular_speed, const MotionLimits& limits, double age) {
   switch (options.model) {
     case RadiusModel::Static: return surface_radius;
-    case RadiusModel::Paper: return surface_radius + link_speed * options.period;
+    case RadiusModel::Paper: return surface_radius + link_speed * radiusHorizon(options, age);
     case RadiusModel::Conservative: {
-      const double t = options.period + options.reaction_time;
+      const double t = radiusHorizon(options, age);
       return surface_radius + (link_speed + angular_speed * surface_radius) * t +
              0.5 * options.max_acceleration * t * t;
     }

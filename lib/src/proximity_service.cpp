@@ -658,10 +658,7 @@ MotionCheck ProximityService::checkMotion(RobotId id, std::span<const double> fr
 bool ProximityService::withinLimits(RobotId id, std::span<const double> q) const {
   const Robot& r = robot(id);
   checkConfiguration(r, q);
-  const auto& coords = r.skeleton->coordinates();
-  for (std::size_t i = 0; i < q.size(); ++i)
-    if (!(coords[i].lower <= q[i] && q[i] <= coords[i].upper)) return false;
-  return true;
+  return r.skeleton->withinLimits(q);
 }
 
 std::vector<std::pair<std::string, std::string>> ProximityService::collidingLinkPairs(

@@ -1,5 +1,6 @@
 #include "hriprox/skeleton.hpp"
 
+#include <cassert>
 #include <cctype>
 #include <cmath>
 
@@ -147,6 +148,15 @@ int Skeleton::findBone(std::string_view name) const {
   for (std::size_t i = 0; i < bones_.size(); ++i)
     if (bones_[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+bool Skeleton::withinLimits(std::span<const double> q, double tolerance) const {
+  assert(q.size() == coordinates_.size());
+  for (std::size_t i = 0; i < q.size(); ++i) {
+    const Coordinate& c = coordinates_[i];
+    if (!(c.lower - tolerance <= q[i] && q[i] <= c.upper + tolerance)) return false;
+  }
+  return true;
 }
 
 }  // namespace hriprox

@@ -171,6 +171,19 @@ TEST_F(ReplayCli, BadScenarioExitsWith2AndSaysWhere) {
   EXPECT_EQ(runCli("replay --backend nosuch '" + kScenarios + "/crossing.yaml' --out '" + (dir_ / "o").string() + "'").status, 2);
   EXPECT_EQ(runCli("replay").status, 2);
   EXPECT_EQ(runCli("replay '" + (dir_ / "absent.yaml").string() + "'").status, 2);
+  // An invalid monitor option: exit 2, the file, its line and the field.
+  std::string crossing = slurp(kScenarios + "/crossing.yaml");
+  const std::string from = "  threshold: 0.5\n";
+  ASSERT_NE(crossing.find(from), std::string::npos);
+  crossing.replace(crossing.find(from), from.size(), "  threshold: .nan\n");
+  for (std::size_t at = crossing.find("model: ../"); at != std::string::npos; at = crossing.find("model: ../"))
+    crossing.replace(at, 10, "model: " + std::string(HRIPROX_SOURCE_DIR) + "/models/");
+  const fs::path nan_threshold = dir_ / "nan_threshold.yaml";
+  std::ofstream(nan_threshold) << crossing;
+  const CommandRun m = runCli("replay '" + nan_threshold.string() + "' --out '" + (dir_ / "o").string() + "'");
+  EXPECT_EQ(m.status, 2) << m.output;
+  EXPECT_NE(m.output.find("nan_threshold.yaml:12"), std::string::npos) << m.output;
+  EXPECT_NE(m.output.find("monitor.threshold"), std::string::npos) << m.output;
 }
 
 TEST_F(ReplayCli, HelpDescribesTheOutputs) {

@@ -44,10 +44,10 @@ TEST(ActorTracker, ExactRatesVelocitiesAndEquation1RadiiOnConstantRates) {
                                      RateEstimator::AdaptiveWindowBestFit}) {
     TrackerOptions o;
     o.estimator = method;
-    o.period = 0.01;
+    o.radius.period = 0.01;
     ActorTracker tracker(human, o);
     EXPECT_FALSE(tracker.warmedUp());
-    for (int k = 0; k < 40; ++k) ASSERT_EQ(tracker.push(0.01 * k, ramp.at(0.01 * k), Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+    for (int k = 0; k < 40; ++k) ASSERT_EQ(tracker.push(0.01 * k, ramp.at(0.01 * k), Eigen::Isometry3d::Identity()), Status::Ok);
     ASSERT_TRUE(tracker.warmedUp());
     const double t = 0.39;
     for (std::size_t i = 0; i < ramp.rate.size(); ++i) EXPECT_NEAR(tracker.rates()[i], ramp.rate[i], 1e-9) << i;
@@ -76,10 +76,10 @@ TEST(ActorTracker, ConservativeRadiiUseSpeedAngularSpeedAndHorizon) {
   const auto robot = ht::pa10Model();
   const Ramp ramp(*robot);
   TrackerOptions o;
-  o.radius = RadiusModel::Conservative;
-  o.period = 0.02;
-  o.reaction_time = 0.1;
-  o.max_acceleration = 3.0;
+  o.radius.model = RadiusModel::Conservative;
+  o.radius.period = 0.02;
+  o.radius.reaction_time = 0.1;
+  o.radius.max_acceleration = 3.0;
   ActorTracker tracker(robot, o);
   for (int k = 0; k < 10; ++k) tracker.push(0.02 * k, ramp.at(0.02 * k), Eigen::Isometry3d::Identity());
   const double t = 0.12;
@@ -93,7 +93,7 @@ TEST(ActorTracker, ConservativeRadiiUseSpeedAngularSpeedAndHorizon) {
 TEST(ActorTracker, AtRestRadiiAreSurfaceRadii) {
   const auto robot = ht::pa10Model();
   TrackerOptions o;
-  o.radius = RadiusModel::Conservative;
+  o.radius.model = RadiusModel::Conservative;
   ActorTracker tracker(robot, o);
   const std::vector<double> q(robot->coordinateCount(), 0.3);
   for (int k = 0; k < 5; ++k) tracker.push(0.01 * k, q, Eigen::Isometry3d::Identity());
@@ -110,23 +110,23 @@ TEST(ActorTracker, RefusedFramesChangeNothing) {
   std::vector<double> q(n, 0.0);
   tracker.push(0.0, q, Eigen::Isometry3d::Identity());
   for (double& v : q) v = 0.01;
-  ASSERT_EQ(tracker.push(0.01, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+  ASSERT_EQ(tracker.push(0.01, q, Eigen::Isometry3d::Identity()), Status::Ok);
   const std::vector<Capsule> before(tracker.capsules().begin(), tracker.capsules().end());
   const std::vector<double> rates(tracker.rates().begin(), tracker.rates().end());
 
   std::vector<double> bad = q;
   bad[2] = std::nan("");
-  EXPECT_EQ(tracker.push(0.02, bad, Eigen::Isometry3d::Identity()), FrameStatus::NonFinite);
+  EXPECT_EQ(tracker.push(0.02, bad, Eigen::Isometry3d::Identity()), Status::NonFinite);
   bad[2] = std::numeric_limits<double>::infinity();
-  EXPECT_EQ(tracker.push(0.02, bad, Eigen::Isometry3d::Identity()), FrameStatus::NonFinite);
-  EXPECT_EQ(tracker.push(std::nan(""), q, Eigen::Isometry3d::Identity()), FrameStatus::NonFinite);
+  EXPECT_EQ(tracker.push(0.02, bad, Eigen::Isometry3d::Identity()), Status::NonFinite);
+  EXPECT_EQ(tracker.push(std::nan(""), q, Eigen::Isometry3d::Identity()), Status::NonFinite);
   Eigen::Isometry3d nan_base = Eigen::Isometry3d::Identity();
   nan_base.translation().x() = std::nan("");
-  EXPECT_EQ(tracker.push(0.02, q, nan_base), FrameStatus::NonFinite);
-  EXPECT_EQ(tracker.push(0.02, std::vector<double>(n + 1, 0.0), Eigen::Isometry3d::Identity()), FrameStatus::WrongSize);
-  EXPECT_EQ(tracker.push(0.01, q, Eigen::Isometry3d::Identity()), FrameStatus::TimeNotIncreasing);
-  EXPECT_EQ(tracker.push(0.005, q, Eigen::Isometry3d::Identity()), FrameStatus::TimeNotIncreasing);
-  EXPECT_FALSE(toString(FrameStatus::TimeNotIncreasing).empty());
+  EXPECT_EQ(tracker.push(0.02, q, nan_base), Status::NonFinite);
+  EXPECT_EQ(tracker.push(0.02, std::vector<double>(n + 1, 0.0), Eigen::Isometry3d::Identity()), Status::WrongSize);
+  EXPECT_EQ(tracker.push(0.01, q, Eigen::Isometry3d::Identity()), Status::BadTimestamp);
+  EXPECT_EQ(tracker.push(0.005, q, Eigen::Isometry3d::Identity()), Status::BadTimestamp);
+  EXPECT_FALSE(toString(Status::BadTimestamp).empty());
 
   EXPECT_DOUBLE_EQ(tracker.time(), 0.01);
   for (std::size_t k = 0; k < before.size(); ++k) {
@@ -137,8 +137,78 @@ TEST(ActorTracker, RefusedFramesChangeNothing) {
   for (std::size_t i = 0; i < n; ++i) EXPECT_EQ(tracker.rates()[i], rates[i]);
   // And the next good frame continues the series as if the bad ones never came.
   for (double& v : q) v = 0.02;
-  ASSERT_EQ(tracker.push(0.02, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+  ASSERT_EQ(tracker.push(0.02, q, Eigen::Isometry3d::Identity()), Status::Ok);
   for (std::size_t i = 0; i < n; ++i) EXPECT_NEAR(tracker.rates()[i], 1.0, 1e-9);
+}
+
+TEST(ActorTracker, LimitsJumpsAndOverflowAreRefusedAtTheBoundary) {
+  const auto robot = ht::pa10Model();
+  TrackerOptions o;
+  o.max_link_speed = 5.0;
+  ActorTracker tracker(robot, o);
+  const std::size_t n = robot->coordinateCount();
+  std::vector<double> q(n, 0.0);
+  ASSERT_EQ(tracker.push(0.0, q, Eigen::Isometry3d::Identity()), Status::Ok);
+  ASSERT_EQ(tracker.push(0.01, q, Eigen::Isometry3d::Identity()), Status::Ok);
+  // Outside the limits (the same check as Skeleton::withinLimits): refused, nothing changes.
+  std::vector<double> out = q;
+  out[1] = robot->coordinates()[1].upper + 1e-6;
+  EXPECT_FALSE(robot->withinLimits(out));
+  EXPECT_EQ(tracker.push(0.02, out, Eigen::Isometry3d::Identity()), Status::OutOfLimits);
+  EXPECT_DOUBLE_EQ(tracker.time(), 0.01);
+  out[1] = robot->coordinates()[1].upper + 0.5 * Skeleton::kLimitTolerance;  // within the tolerance
+  EXPECT_TRUE(robot->withinLimits(out));
+  // A jump: the base moves 0.2 m in 10 ms (20 m/s > 5 m/s). Kept, but Implausible.
+  const Eigen::Isometry3d jumped(Eigen::Translation3d(0.2, 0.0, 0.0));
+  EXPECT_EQ(tracker.push(0.02, q, jumped), Status::Implausible);
+  EXPECT_DOUBLE_EQ(tracker.time(), 0.02);
+  EXPECT_GT(tracker.maxLinkSpeed(), 5.0);
+  EXPECT_EQ(tracker.push(0.03, q, Eigen::Isometry3d::Identity()), Status::Implausible);  // and back
+  EXPECT_EQ(tracker.push(0.04, q, Eigen::Isometry3d::Identity()), Status::Ok);
+  // Finite input whose velocity overflows (1e308 m in 10 ms): refused, and the tracker starts
+  // afresh rather than keep an infinite speed.
+  const Eigen::Isometry3d far(Eigen::Translation3d(1e308, 0.0, 0.0));
+  EXPECT_EQ(tracker.push(0.05, q, far), Status::NonFinite);
+  EXPECT_TRUE(std::isnan(tracker.time()));
+  EXPECT_FALSE(tracker.warmedUp());
+  EXPECT_EQ(tracker.maxLinkSpeed(), 0.0);
+  for (std::size_t k = 0; k < robot->bones().size(); ++k) {
+    EXPECT_TRUE(std::isfinite(tracker.capsules()[k].radius));
+    EXPECT_EQ(tracker.capsules()[k].radius, robot->bones()[k].surface_radius);
+  }
+  EXPECT_EQ(tracker.push(0.06, q, Eigen::Isometry3d::Identity()), Status::Ok);
+}
+
+TEST(ActorTracker, DataAgeGrowsTheRadii) {
+  const auto robot = ht::pa10Model();
+  TrackerOptions o;
+  o.radius.period = 0.01;
+  ActorTracker tracker(robot, o);
+  std::vector<double> q(robot->coordinateCount(), 0.0);
+  for (int k = 0; k < 3; ++k) {
+    for (double& v : q) v = 0.01 * k;
+    ASSERT_EQ(tracker.push(0.01 * k, q, Eigen::Isometry3d::Identity()), Status::Ok);
+  }
+  const std::vector<Capsule> fresh(tracker.capsules().begin(), tracker.capsules().end());
+  tracker.setDataAge(0.02);
+  EXPECT_EQ(tracker.dataAge(), 0.02);
+  std::size_t moving = 0;
+  for (std::size_t k = 0; k < fresh.size(); ++k) {
+    const double rs = robot->bones()[k].surface_radius;
+    const double v = tracker.linkSpeeds()[k];
+    EXPECT_NEAR(tracker.capsules()[k].radius, rs + v * (0.01 + 0.02), 1e-15);
+    EXPECT_EQ(tracker.capsules()[k].a, fresh[k].a);  // the pose stays the measured one
+    moving += v > 0.01;
+  }
+  EXPECT_GT(moving, 3u);
+  EXPECT_THROW(tracker.setDataAge(-0.01), InputError);
+  EXPECT_THROW(tracker.setDataAge(std::nan("")), InputError);
+  // The next accepted frame is fresh again.
+  for (double& v : q) v = 0.03;
+  ASSERT_EQ(tracker.push(0.03, q, Eigen::Isometry3d::Identity()), Status::Ok);
+  EXPECT_EQ(tracker.dataAge(), 0.0);
+  for (std::size_t k = 0; k < fresh.size(); ++k)
+    EXPECT_NEAR(tracker.capsules()[k].radius, robot->bones()[k].surface_radius + tracker.linkSpeeds()[k] * 0.01, 1e-15);
 }
 
 TEST(ActorTracker, WrappedRevoluteAnglesAndBvhJumpsGiveTheTrueRate) {
@@ -151,7 +221,7 @@ TEST(ActorTracker, WrappedRevoluteAnglesAndBvhJumpsGiveTheTrueRate) {
     const double t = 0.01 * k;
     q[0] = std::remainder(2.5 + 3.0 * t, 2 * std::numbers::pi);          // S1 through ±π
     q[3] = -1.0 + 0.5 * t + (k % 7 == 3 ? 2 * std::numbers::pi : 0.0);   // spurious 2π jumps
-    ASSERT_EQ(tracker.push(t, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+    ASSERT_EQ(tracker.push(t, q, Eigen::Isometry3d::Identity()), Status::Ok);
     if (k > 0) worst = std::max({worst, std::abs(tracker.rates()[0] - 3.0), std::abs(tracker.rates()[3] - 0.5)});
   }
   EXPECT_LT(worst, 1e-9);
@@ -192,7 +262,7 @@ TEST(ActorTracker, EulerTwinFlipGivesTheTrueRates) {
     q[first] = a;
     q[first + 1] = b;
     q[first + 2] = c;
-    ASSERT_EQ(tracker.push(t, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+    ASSERT_EQ(tracker.push(t, q, Eigen::Isometry3d::Identity()), Status::Ok);
     if (k > 0)
       worst = std::max({worst, std::abs(tracker.rates()[first] - 0.3), std::abs(tracker.rates()[first + 1] - 0.4),
                         std::abs(tracker.rates()[first + 2] + 0.2)});
@@ -231,14 +301,14 @@ TEST(ActorTracker, CopiesAreIndependentAndResetForgets) {
   a.push(0.0, q, Eigen::Isometry3d::Identity());
   ActorTracker b = a;
   for (double& v : q) v = 0.05;
-  ASSERT_EQ(b.push(0.01, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);
+  ASSERT_EQ(b.push(0.01, q, Eigen::Isometry3d::Identity()), Status::Ok);
   EXPECT_TRUE(b.warmedUp());
   EXPECT_FALSE(a.warmedUp());
   EXPECT_DOUBLE_EQ(a.time(), 0.0);
   EXPECT_NEAR(b.rates()[0], 5.0, 1e-9);
   b.reset();
   EXPECT_FALSE(b.warmedUp());
-  EXPECT_EQ(b.push(0.0, q, Eigen::Isometry3d::Identity()), FrameStatus::Accepted);  // earlier time is fine now
+  EXPECT_EQ(b.push(0.0, q, Eigen::Isometry3d::Identity()), Status::Ok);  // earlier time is fine now
   ActorTracker moved = std::move(b);
   EXPECT_DOUBLE_EQ(moved.time(), 0.0);
 }
@@ -258,7 +328,7 @@ TEST(ActorTracker, RefusesBadOptions) {
   o.max_window = 0;
   EXPECT_THROW(ActorTracker(robot, o), InputError);
   o = TrackerOptions{};
-  o.period = -0.01;
+  o.radius.period = -0.01;
   EXPECT_THROW(ActorTracker(robot, o), InputError);
   EXPECT_THROW(ActorTracker(nullptr, TrackerOptions{}), InputError);
   o = TrackerOptions{};
@@ -273,7 +343,7 @@ TEST(ActorTracker, NoHeapAllocationPerFrame) {
                                      RateEstimator::AdaptiveWindowBestFit}) {
     TrackerOptions o;
     o.estimator = method;
-    o.radius = RadiusModel::Conservative;
+    o.radius.model = RadiusModel::Conservative;
     ActorTracker h(human, o), r(robot, o);
     std::vector<double> qh(human->coordinateCount()), qr(robot->coordinateCount());
     Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
@@ -291,7 +361,7 @@ TEST(ActorTracker, NoHeapAllocationPerFrame) {
     const long before = g_allocations.load();
     for (int k = 50; k < 150; ++k) frame(k);
     EXPECT_EQ(g_allocations.load(), before) << toString(method);
-    EXPECT_EQ(h.push(10.0, nan_frame, base), FrameStatus::NonFinite);  // refusing allocates nothing either
+    EXPECT_EQ(h.push(10.0, nan_frame, base), Status::NonFinite);  // refusing allocates nothing either
     EXPECT_EQ(g_allocations.load(), before);
   }
 }

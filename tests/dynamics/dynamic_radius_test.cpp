@@ -43,6 +43,21 @@ Eigen::Vector3d samplePoint(std::mt19937_64& rng, const Eigen::Vector3d& a, cons
   return a + s * (b - a) + (u(rng) < 0.8 ? r : r * u(rng)) * d;
 }
 
+TEST(DynamicRadius, DataAgeLengthensTheHorizon) {
+  RadiusOptions o;
+  o.period = 0.02;
+  o.model = RadiusModel::Paper;
+  EXPECT_DOUBLE_EQ(dynamicRadius(o, 0.07, 1.5, 9.0, 0.03), 0.07 + 1.5 * (0.02 + 0.03));
+  EXPECT_EQ(dynamicRadius(o, 0.07, 1.5, 9.0, 0.0), dynamicRadius(o, 0.07, 1.5, 9.0));
+  o.model = RadiusModel::Conservative;
+  o.reaction_time = 0.1;
+  o.max_acceleration = 5.0;
+  const double t = 0.02 + 0.1 + 0.03;
+  EXPECT_DOUBLE_EQ(dynamicRadius(o, 0.07, 1.5, 9.0, 0.03), 0.07 + (1.5 + 9.0 * 0.07) * t + 0.5 * 5.0 * t * t);
+  o.model = RadiusModel::Static;
+  EXPECT_DOUBLE_EQ(dynamicRadius(o, 0.07, 1.5, 9.0, 0.03), 0.07);
+}
+
 TEST(DynamicRadius, SurfaceRadiusAtRestAndEquation1InMotion) {
   RadiusOptions o;
   o.period = 0.02;

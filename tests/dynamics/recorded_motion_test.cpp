@@ -92,13 +92,13 @@ TEST(RecordedMotion, TrackerAcceptsEveryFrameWithPlausibleSpeeds) {
                                 RateEstimator::AdaptiveWindowBestFit}) {
     TrackerOptions o;
     o.estimator = e;
-    o.period = r.dt;
+    o.radius.period = r.dt;
     ActorTracker tracker(r.skeleton, o);
     double max_speed = 0.0, sum = 0.0, max_growth = 0.0;
     std::size_t count = 0;
     for (std::size_t k = 0; k < r.frames.size(); ++k) {
       ASSERT_EQ(tracker.push(static_cast<double>(k) * r.dt, r.frames[k], Eigen::Isometry3d::Identity()),
-                FrameStatus::Accepted);
+                Status::Ok);
       if (k < 2) continue;
       for (std::size_t b = 0; b < tracker.capsules().size(); ++b) {
         const double speed = tracker.linkSpeeds()[b];
@@ -113,8 +113,12 @@ TEST(RecordedMotion, TrackerAcceptsEveryFrameWithPlausibleSpeeds) {
     mean_speed.push_back(sum / static_cast<double>(count));
     std::printf("%-26s %10.3f m/s %10.3f m/s %10.4f m\n", std::string(toString(e)).c_str(), mean_speed.back(),
                 max_speed, max_growth);
-    // A boxer's fist peaks near 10 m/s; anything far beyond means a wrap got through.
-    EXPECT_LT(max_speed, 20.0) << toString(e);
+    // A boxer's fist peaks near 10 m/s; anything far beyond means a wrap got through. The
+    // default jump bound (actor_tracker.hpp) keeps a margin of 2.2 over the fastest bone
+    // (measured 8.5, 8.6 and 8.9 m/s with the three estimators).
+    EXPECT_LT(max_speed, 9.0) << toString(e);
+    EXPECT_GT(max_speed, 8.0) << toString(e);
+    EXPECT_GE(kDefaultMaxLinkSpeed, 2.2 * max_speed) << toString(e);
     EXPECT_GT(max_speed, 1.0) << toString(e);
   }
   // The estimators see the same motion: mean link speeds agree within 10 %.

@@ -50,12 +50,12 @@ const char* label(Variant v) {
 CoverageStats measure(int every, Variant v, RateEstimator estimator) {
   TrackerOptions o;
   o.estimator = estimator;
-  o.radius = v == Variant::Static ? RadiusModel::Static
+  o.radius.model = v == Variant::Static ? RadiusModel::Static
              : v == Variant::Paper ? RadiusModel::Paper
              : v == Variant::Reachable ? RadiusModel::Reachable
                                        : RadiusModel::Conservative;
   // a_max for the conservative radius with an acceleration bound: a boxer's fists.
-  if (v == Variant::ConservativeA50) o.max_acceleration = 50.0;
+  if (v == Variant::ConservativeA50) o.radius.max_acceleration = 50.0;
   if (v == Variant::Reachable) o.bone_limits = humanLimits();
   return sweptCoverage(recording(), static_cast<std::size_t>(every), o);
 }

@@ -31,8 +31,8 @@ const Eigen::Isometry3d kHumanBase(Eigen::Translation3d(0.75, 0.1, 0.95));
 ActorTracker trackedHuman(const std::shared_ptr<const Skeleton>& human, double shift = 0.0) {
   TrackerOptions options;
   options.estimator = RateEstimator::FiniteDifference;
-  options.period = 0.01;
-  options.radius = RadiusModel::Paper;
+  options.radius.period = 0.01;
+  options.radius.model = RadiusModel::Paper;
   ActorTracker tracker(human, options);
   std::vector<double> q(human->coordinateCount(), 0.0);
   const int shoulder = human->findNode("right_upper_arm");
@@ -42,7 +42,7 @@ ActorTracker trackedHuman(const std::shared_ptr<const Skeleton>& human, double s
   for (int k = 0; k < 3; ++k) {
     q[human->nodes()[shoulder].first_coordinate + 1] = -0.4 - 0.05 * k;  // X: arm forward
     q[human->nodes()[elbow].first_coordinate + 1] = -0.3 - 0.08 * k;
-    EXPECT_EQ(tracker.push(0.01 * k, q, base), FrameStatus::Accepted);
+    EXPECT_EQ(tracker.push(0.01 * k, q, base), Status::Ok);
   }
   return tracker;
 }

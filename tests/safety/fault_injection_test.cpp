@@ -10,13 +10,16 @@
 #include <memory>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "hriprox/backends.hpp"
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/io/scenario_output.hpp"
+#include "hriprox/error.hpp"
 #include "hriprox/scenario/replay.hpp"
+#include "support/scripted_backend.hpp"
 
 namespace hriprox::scenario {
 namespace {
@@ -31,14 +34,12 @@ class FaultInjection : public ::testing::Test {
     scenario_ = io::readScenario(kCrossing);
     robot_ = static_cast<std::size_t>(scenario_->findActor("robot"));
     human_ = static_cast<std::size_t>(scenario_->findActor("human"));
-    scenario_->actors[human_].max_link_speed = 15.0;
-    scenario_->actors[robot_].max_link_speed = 5.0;
   }
 
-  ReplayResult run(std::function<void(MeasuredFrame&)> inject) {
+  ReplayResult run(std::function<void(MeasuredFrame&)> inject, std::unique_ptr<ProximityBackend> backend = nullptr) {
     ReplayOptions o;
     o.inject = std::move(inject);
-    ReplayResult r = replayScenario(scenario_, makeBackend("analytic"), o);
+    ReplayResult r = replayScenario(scenario_, backend ? std::move(backend) : makeBackend("analytic"), o);
     checkCsvKeepsEveryFrame(r);
     return r;
   }
@@ -73,7 +74,7 @@ class FaultInjection : public ::testing::Test {
     EXPECT_EQ(r.frameCount(), scenario_->frameCount());
   }
 
-  static void expectState(const ReplayResult& r, std::size_t frame, MonitorState state, StopReason reason) {
+  static void expectState(const ReplayResult& r, std::size_t frame, MonitorState state, Status reason) {
     EXPECT_EQ(r.monitor(frame, 0).state, state) << "frame " << frame;
     EXPECT_EQ(r.monitor(frame, 0).reason, reason) << "frame " << frame << ": " << toString(r.monitor(frame, 0).reason);
   }
@@ -84,31 +85,43 @@ class FaultInjection : public ::testing::Test {
 
 TEST_F(FaultInjection, CleanRunIsRunningWhereFaultsAreInjected) {
   const ReplayResult r = run({});
-  for (std::size_t f = 1; f < 40; ++f) expectState(r, f, MonitorState::Run, StopReason::None);
+  for (std::size_t f = 1; f < 40; ++f) expectState(r, f, MonitorState::Run, Status::Ok);
 }
 
 TEST_F(FaultInjection, OneDroppedFrameIsToleratedTwoAreLate) {
   const ReplayResult r = run([&](MeasuredFrame& m) {
     if (m.actor == human_ && (m.frame == 10 || (m.frame >= 20 && m.frame <= 22))) m.drop = true;
   });
-  EXPECT_EQ(r.input(10, human_), InputStatus::Dropped);
-  expectState(r, 10, MonitorState::Run, StopReason::None);  // 1 period old ≤ timeout 1.5 periods
-  expectState(r, 20, MonitorState::Run, StopReason::None);
-  expectState(r, 21, MonitorState::Stop, StopReason::Late);  // 2 periods old
-  expectState(r, 22, MonitorState::Stop, StopReason::Late);
-  EXPECT_EQ(r.input(22, human_), InputStatus::Dropped);
-  EXPECT_EQ(r.input(23, human_), InputStatus::Ok);
-  expectState(r, 23, MonitorState::Run, StopReason::None);  // fresh, valid and far: resumes
+  EXPECT_EQ(r.input(10, human_), Status::Dropped);
+  expectState(r, 10, MonitorState::Run, Status::Ok);  // 1 period old ≤ timeout 1.5 periods
+  // The tolerated frame runs on capsules one period old, so their radii cover two periods
+  // (data age: r = r_surface + |v|·(Δt + age)), and the next fresh frame is back to one.
+  const Skeleton& sk = *scenario_->actors[human_].skeleton;
+  const std::size_t first = r.actor_first_link[human_];
+  std::size_t moving = 0;
+  for (std::size_t b = 0; b < sk.bones().size(); ++b) {
+    const double rs = sk.bones()[b].surface_radius;
+    const double grow9 = r.radius(9, first + b) - rs;
+    EXPECT_NEAR(r.radius(10, first + b) - rs, 2.0 * grow9, 1e-12 + 1e-12 * grow9) << sk.bones()[b].name;
+    EXPECT_GT(r.radius(11, first + b), rs - 1e-15);
+    if (grow9 > 1e-3) ++moving;
+  }
+  EXPECT_GT(moving, 5u);  // the human walks: the check compares real motion terms
+  expectState(r, 20, MonitorState::Run, Status::Ok);
+  expectState(r, 21, MonitorState::Stop, Status::Late);  // 2 periods old
+  expectState(r, 22, MonitorState::Stop, Status::Late);
+  EXPECT_EQ(r.input(22, human_), Status::Dropped);
+  EXPECT_EQ(r.input(23, human_), Status::Ok);
+  expectState(r, 23, MonitorState::Run, Status::Ok);  // fresh, valid and far: resumes
 }
 
 TEST_F(FaultInjection, HumanThatNeverReportsKeepsTheRobotStopped) {
   const ReplayResult r = run([&](MeasuredFrame& m) {
     if (m.actor == human_) m.drop = true;
   });
-  expectState(r, 0, MonitorState::Stop, StopReason::WarmingUp);  // the robot's first frame
-  for (std::size_t f = 1; f < r.frameCount(); ++f) {
+  for (std::size_t f = 0; f < r.frameCount(); ++f) {
     ASSERT_EQ(r.monitor(f, 0).state, MonitorState::Stop);
-    ASSERT_EQ(r.monitor(f, 0).reason, StopReason::Late);
+    ASSERT_EQ(r.monitor(f, 0).reason, Status::Late);
   }
 }
 
@@ -118,12 +131,12 @@ TEST_F(FaultInjection, DuplicatedAndOutOfOrderTimestampsAreRefused) {
     if (m.actor == human_ && m.frame == 15) m.time -= dt;      // same as frame 14
     if (m.actor == robot_ && m.frame == 25) m.time -= 3 * dt;  // older than frame 24
   });
-  EXPECT_EQ(r.input(15, human_), InputStatus::BadTimestamp);
-  expectState(r, 15, MonitorState::Stop, StopReason::BadTimestamp);
-  expectState(r, 16, MonitorState::Run, StopReason::None);
-  EXPECT_EQ(r.input(25, robot_), InputStatus::BadTimestamp);
-  expectState(r, 25, MonitorState::Stop, StopReason::BadTimestamp);
-  expectState(r, 26, MonitorState::Run, StopReason::None);
+  EXPECT_EQ(r.input(15, human_), Status::BadTimestamp);
+  expectState(r, 15, MonitorState::Stop, Status::BadTimestamp);
+  expectState(r, 16, MonitorState::Run, Status::Ok);
+  EXPECT_EQ(r.input(25, robot_), Status::BadTimestamp);
+  expectState(r, 25, MonitorState::Stop, Status::BadTimestamp);
+  expectState(r, 26, MonitorState::Run, Status::Ok);
 }
 
 TEST_F(FaultInjection, NanInOneJointStops) {
@@ -131,11 +144,11 @@ TEST_F(FaultInjection, NanInOneJointStops) {
     if (m.actor == robot_ && m.frame == 12) m.q[3] = std::numeric_limits<double>::quiet_NaN();
     if (m.actor == human_ && m.frame == 30) m.q[10] = std::numeric_limits<double>::infinity();
   });
-  EXPECT_EQ(r.input(12, robot_), InputStatus::NonFinite);
-  expectState(r, 12, MonitorState::Stop, StopReason::NonFinite);
-  expectState(r, 13, MonitorState::Run, StopReason::None);
-  EXPECT_EQ(r.input(30, human_), InputStatus::NonFinite);
-  expectState(r, 30, MonitorState::Stop, StopReason::NonFinite);
+  EXPECT_EQ(r.input(12, robot_), Status::NonFinite);
+  expectState(r, 12, MonitorState::Stop, Status::NonFinite);
+  expectState(r, 13, MonitorState::Run, Status::Ok);
+  EXPECT_EQ(r.input(30, human_), Status::NonFinite);
+  expectState(r, 30, MonitorState::Stop, Status::NonFinite);
   // No NaN reached the distance: every recorded distance is finite.
   for (std::size_t f = 0; f < r.frameCount(); ++f) ASSERT_TRUE(std::isfinite(r.monitor(f, 0).distance)) << f;
 }
@@ -158,20 +171,20 @@ TEST_F(FaultInjection, FrozenSensorStopsUntilItRecovers) {
     }
   });
   for (std::size_t f = 11; f <= 20; ++f) {
-    EXPECT_EQ(r.input(f, human_), InputStatus::BadTimestamp) << f;
-    expectState(r, f, MonitorState::Stop, StopReason::BadTimestamp);
+    EXPECT_EQ(r.input(f, human_), Status::BadTimestamp) << f;
+    expectState(r, f, MonitorState::Stop, Status::BadTimestamp);
   }
-  EXPECT_EQ(r.input(21, human_), InputStatus::Ok);
-  expectState(r, 21, MonitorState::Run, StopReason::None);
+  EXPECT_EQ(r.input(21, human_), Status::Ok);
+  expectState(r, 21, MonitorState::Run, Status::Ok);
 }
 
 TEST_F(FaultInjection, RootJumpOfMetresIsImplausible) {
   const ReplayResult r = run([&](MeasuredFrame& m) {
     if (m.actor == human_ && m.frame == 20) m.base.pretranslate(Eigen::Vector3d(3.0, 0.0, 0.0));
   });
-  EXPECT_EQ(r.input(20, human_), InputStatus::Implausible);
-  expectState(r, 20, MonitorState::Stop, StopReason::Implausible);
-  EXPECT_EQ(r.input(21, human_), InputStatus::Implausible);  // and back again
+  EXPECT_EQ(r.input(20, human_), Status::Implausible);
+  expectState(r, 20, MonitorState::Stop, Status::Implausible);
+  EXPECT_EQ(r.input(21, human_), Status::Implausible);  // and back again
   bool resumed = false;
   for (std::size_t f = 22; f < 30; ++f) resumed = resumed || r.monitor(f, 0).state == MonitorState::Run;
   EXPECT_TRUE(resumed);
@@ -181,9 +194,117 @@ TEST_F(FaultInjection, RobotJointOutsideItsLimitsIsRefused) {
   const ReplayResult r = run([&](MeasuredFrame& m) {
     if (m.actor == robot_ && m.frame == 18) m.q[1] = 100.0 * std::numbers::pi / 180.0;  // S2: ±94°
   });
-  EXPECT_EQ(r.input(18, robot_), InputStatus::OutOfLimits);
-  expectState(r, 18, MonitorState::Stop, StopReason::OutOfLimits);
-  expectState(r, 19, MonitorState::Run, StopReason::None);
+  EXPECT_EQ(r.input(18, robot_), Status::OutOfLimits);
+  expectState(r, 18, MonitorState::Stop, Status::OutOfLimits);
+  expectState(r, 19, MonitorState::Run, Status::Ok);
+}
+
+TEST_F(FaultInjection, FutureDatedFrameIsABadTimestamp) {
+  const double dt = scenario_->period;
+  const ReplayResult r = run([&](MeasuredFrame& m) {
+    if (m.actor == human_ && m.frame == 14) m.time += 0.5 * dt;
+    if (m.actor == robot_ && m.frame == 24) m.time += 1e-9;
+  });
+  EXPECT_EQ(r.input(14, human_), Status::BadTimestamp);
+  expectState(r, 14, MonitorState::Stop, Status::BadTimestamp);
+  expectState(r, 15, MonitorState::Run, Status::Ok);  // the tracker never saw it: no harm done
+  EXPECT_EQ(r.input(24, robot_), Status::BadTimestamp);
+  expectState(r, 24, MonitorState::Stop, Status::BadTimestamp);
+  expectState(r, 25, MonitorState::Run, Status::Ok);
+}
+
+TEST_F(FaultInjection, WrongNumberOfCoordinatesIsRefused) {
+  std::vector<double> longer;
+  const ReplayResult r = run([&](MeasuredFrame& m) {
+    if (m.actor == human_ && m.frame == 16) m.q = m.q.first(m.q.size() - 1);
+    if (m.actor == robot_ && m.frame == 26) {
+      longer.assign(m.q.begin(), m.q.end());
+      longer.push_back(0.0);
+      m.q = longer;
+    }
+  });
+  EXPECT_EQ(r.input(16, human_), Status::WrongSize);
+  expectState(r, 16, MonitorState::Stop, Status::WrongSize);
+  expectState(r, 17, MonitorState::Run, Status::Ok);
+  EXPECT_EQ(r.input(26, robot_), Status::WrongSize);
+  expectState(r, 26, MonitorState::Stop, Status::WrongSize);
+  expectState(r, 27, MonitorState::Run, Status::Ok);
+}
+
+TEST_F(FaultInjection, NoDistanceFromTheBackendStops) {
+  auto backend = std::make_unique<testing::ScriptedBackend>();
+  std::size_t calls = 0;
+  backend->on_distance = [&](ActorId, ActorId, DistanceResult& res) {
+    ++calls;
+    if (calls == 12) res.found = false;                                                  // frame 11
+    if (calls == 15) res.minimum.distance = std::numeric_limits<double>::quiet_NaN();   // frame 14
+  };
+  const ReplayResult r = run({}, std::move(backend));
+  expectState(r, 11, MonitorState::Stop, Status::NoDistance);
+  EXPECT_TRUE(std::isnan(r.monitor(11, 0).distance));
+  expectState(r, 12, MonitorState::Run, Status::Ok);
+  expectState(r, 14, MonitorState::Stop, Status::NoDistance);
+  expectState(r, 15, MonitorState::Run, Status::Ok);
+}
+
+TEST_F(FaultInjection, AnExceptionInAStepStopsWithInternalErrorAndTheReplayGoesOn) {
+  auto backend = std::make_unique<testing::ScriptedBackend>();
+  std::size_t queries = 0;
+  std::size_t updates = 0;
+  backend->on_distance = [&](ActorId, ActorId, DistanceResult&) {
+    if (++queries == 13) throw std::runtime_error("query failed on purpose");  // frame 12
+  };
+  const ActorId human_id = static_cast<ActorId>(human_);
+  backend->on_update = [&](ActorId id) {
+    if (id == human_id && ++updates == 21) throw InputError("", 0, "capsule", "a test refusal");  // frame 20
+  };
+  const ReplayResult r = run(
+      [&](MeasuredFrame& m) {
+        if (m.frame == 30 && m.actor == robot_) throw std::runtime_error("inject hook failed");
+      },
+      std::move(backend));
+  for (const std::size_t f : {12u, 20u, 30u}) expectState(r, f, MonitorState::Stop, Status::InternalError);
+  for (const std::size_t f : {13u, 21u, 31u}) expectState(r, f, MonitorState::Run, Status::Ok);
+  EXPECT_EQ(r.input(20, human_), Status::InternalError);  // the actor whose update failed
+  EXPECT_EQ(r.input(30, robot_), Status::InternalError);
+  EXPECT_EQ(r.input(12, human_), Status::Ok);              // the frames were fine; the query was not
+  // events.json carries what was raised.
+  std::ostringstream out;
+  io::writeEventsJson(r, out);
+  const std::string json = out.str();
+  for (const char* text : {"query failed on purpose", "a test refusal", "inject hook failed"})
+    EXPECT_NE(json.find(text), std::string::npos) << text;
+  EXPECT_NE(json.find("\"internal_error\""), std::string::npos);
+}
+
+TEST_F(FaultInjection, OverflowingFrameIsNonFiniteWithSpeedAndSeparation) {
+  // A finite but absurd robot base (1e308 m): the speed computed from it overflows. The
+  // tracker refuses it (non_finite) before any infinite speed or radius reaches the monitor
+  // or the backend; with speed and separation the robot stays stopped for it.
+  scenario_->monitor.separation = SpeedSeparation{};
+  scenario_->monitor.threshold = 0.5;
+  const ReplayResult r = run([&](MeasuredFrame& m) {
+    if (m.actor == robot_ && m.frame == 18) m.base.translation().x() = 1e308;
+  });
+  EXPECT_EQ(r.input(18, robot_), Status::NonFinite);
+  expectState(r, 18, MonitorState::Stop, Status::NonFinite);
+  EXPECT_EQ(r.input(19, robot_), Status::Ok);  // the tracker started afresh ...
+  expectState(r, 19, MonitorState::Stop, Status::WarmingUp);  // ... and warms up again
+  for (std::size_t f = 0; f < r.frameCount(); ++f) ASSERT_TRUE(std::isfinite(r.monitor(f, 0).robot_speed)) << f;
+}
+
+TEST_F(FaultInjection, JumpDetectionIsOnByDefault) {
+  // No max_link_speed in crossing.yaml: the default bound (kDefaultMaxLinkSpeed) applies.
+  EXPECT_EQ(scenario_->actors[human_].tracker.max_link_speed, kDefaultMaxLinkSpeed);
+  const double step = 1.2 * kDefaultMaxLinkSpeed * scenario_->period;  // just past the bound
+  const ReplayResult r = run([&](MeasuredFrame& m) {
+    if (m.actor == human_ && m.frame == 20) m.base.pretranslate(Eigen::Vector3d(step, 0.0, 0.0));
+  });
+  expectState(r, 20, MonitorState::Stop, Status::Implausible);
+  // The clean run never comes near the bound.
+  const ReplayResult clean = run({});
+  for (std::size_t f = 0; f < clean.frameCount(); ++f)
+    for (std::size_t a = 0; a < clean.actor_names.size(); ++a) ASSERT_EQ(clean.input(f, a), Status::Ok) << f;
 }
 
 TEST_F(FaultInjection, FaultsWhileCloseResumeOnlyWhenFar) {
@@ -191,13 +312,13 @@ TEST_F(FaultInjection, FaultsWhileCloseResumeOnlyWhenFar) {
   const ReplayResult clean = run({});
   std::size_t close = 0;
   for (std::size_t f = 0; f < clean.frameCount() && close == 0; ++f)
-    if (clean.monitor(f, 0).reason == StopReason::TooClose) close = f + 5;
+    if (clean.monitor(f, 0).reason == Status::TooClose) close = f + 5;
   ASSERT_GT(close, 0u);
   const ReplayResult r = run([&](MeasuredFrame& m) {
     if (m.actor == human_ && m.frame == close) m.q[0] = std::numeric_limits<double>::quiet_NaN();
   });
-  expectState(r, close, MonitorState::Stop, StopReason::NonFinite);
-  expectState(r, close + 1, MonitorState::Stop, StopReason::TooClose);
+  expectState(r, close, MonitorState::Stop, Status::NonFinite);
+  expectState(r, close + 1, MonitorState::Stop, Status::TooClose);
 }
 
 }  // namespace

@@ -8,18 +8,14 @@
 
 #include "hriprox/error.hpp"
 #include "hriprox/safety_monitor.hpp"
+#include "support/monitor_cycles.hpp"
 #include "hriprox/separation_distance.hpp"
 
 namespace hriprox {
 namespace {
 
-MonitorInput at(double t, double d, double robot_speed) {
-  MonitorInput in;
-  in.time = t;
-  in.data_time = t;
-  in.distance = d;
-  in.robot_speed = robot_speed;
-  return in;
+MonitorState at(SafetyMonitor& m, double t, double d, double robot_speed) {
+  return testing::feed(m, {t, d, Status::Ok, 0.0, robot_speed});
 }
 
 TEST(SpeedSeparation, ProtectiveDistanceByHand) {
@@ -65,16 +61,16 @@ TEST(SpeedSeparation, MonitorThresholdFollowsTheRobotSpeed) {
   SafetyMonitor m(o);
   EXPECT_DOUBLE_EQ(m.threshold(), 0.64);  // before any cycle: the robot at rest
   // 0.7 m clears 0.64 m at rest ...
-  EXPECT_EQ(m.update(at(0.0, 0.7, 0.0)), MonitorState::Run);
+  EXPECT_EQ(at(m, 0.0, 0.7, 0.0), MonitorState::Run);
   EXPECT_DOUBLE_EQ(m.threshold(), 0.64);
   // ... but not 0.89 m at 1 m/s: the same distance stops a moving robot.
-  EXPECT_EQ(m.update(at(0.1, 0.7, 1.0)), MonitorState::Stop);
-  EXPECT_EQ(m.reason(), StopReason::TooClose);
+  EXPECT_EQ(at(m, 0.1, 0.7, 1.0), MonitorState::Stop);
+  EXPECT_EQ(m.reason(), Status::TooClose);
   EXPECT_DOUBLE_EQ(m.threshold(), 0.89);
   // Stopped (speed 0 again), 0.7 m is clear.
-  EXPECT_EQ(m.update(at(0.2, 0.7, 0.0)), MonitorState::Run);
+  EXPECT_EQ(at(m, 0.2, 0.7, 0.0), MonitorState::Run);
   // The paper's fixed 0.5 m would have let it run at 0.6 m; S_p does not.
-  EXPECT_EQ(m.update(at(0.3, 0.6, 0.0)), MonitorState::Stop);
+  EXPECT_EQ(at(m, 0.3, 0.6, 0.0), MonitorState::Stop);
 }
 
 TEST(SpeedSeparation, HysteresisAppliesOnTopOfTheProtectiveDistance) {
@@ -82,26 +78,27 @@ TEST(SpeedSeparation, HysteresisAppliesOnTopOfTheProtectiveDistance) {
   o.separation = SpeedSeparation{};
   o.hysteresis = 0.1;
   SafetyMonitor m(o);
-  m.update(at(0.0, 0.6, 0.0));
+  at(m, 0.0, 0.6, 0.0);
   EXPECT_EQ(m.state(), MonitorState::Stop);
-  EXPECT_EQ(m.update(at(0.1, 0.7, 0.0)), MonitorState::Stop);  // above 0.64, not above 0.74
-  EXPECT_EQ(m.update(at(0.2, 0.75, 0.0)), MonitorState::Run);
+  EXPECT_EQ(at(m, 0.1, 0.7, 0.0), MonitorState::Stop);  // above 0.64, not above 0.74
+  EXPECT_EQ(at(m, 0.2, 0.75, 0.0), MonitorState::Run);
 }
 
 TEST(SpeedSeparation, UntrustedRobotSpeedStops) {
   MonitorOptions o;
   o.separation = SpeedSeparation{};
   SafetyMonitor m(o);
-  m.update(at(0.0, 3.0, 0.5));
+  at(m, 0.0, 3.0, 0.5);
   ASSERT_EQ(m.state(), MonitorState::Run);
+  double t = 0.0;
   for (const double bad : {std::numeric_limits<double>::quiet_NaN(), -1.0, std::numeric_limits<double>::infinity()}) {
-    EXPECT_EQ(m.update(at(0.1, 3.0, bad)), MonitorState::Stop) << bad;
-    EXPECT_EQ(m.reason(), StopReason::NonFinite) << bad;
-    EXPECT_EQ(m.update(at(0.2, 3.0, 0.5)), MonitorState::Run);
+    EXPECT_EQ(at(m, t += 0.1, 3.0, bad), MonitorState::Stop) << bad;
+    EXPECT_EQ(m.reason(), Status::NonFinite) << bad;
+    EXPECT_EQ(at(m, t += 0.1, 3.0, 0.5), MonitorState::Run);
   }
   // Without separation the speed is not used at all.
   SafetyMonitor fixed;
-  EXPECT_EQ(fixed.update(at(0.0, 3.0, std::numeric_limits<double>::quiet_NaN())), MonitorState::Run);
+  EXPECT_EQ(at(fixed, 0.0, 3.0, std::numeric_limits<double>::quiet_NaN()), MonitorState::Run);
   EXPECT_DOUBLE_EQ(fixed.threshold(), 0.5);
 }
 

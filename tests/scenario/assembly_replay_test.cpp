@@ -25,7 +25,7 @@ bool hasBackend(const std::string& name) {
 std::vector<StopInterval> taskStops(const ReplayResult& r) {
   std::vector<StopInterval> out;
   for (const StopInterval& s : stopIntervals(r, 0))
-    if (s.reason != StopReason::WarmingUp) out.push_back(s);
+    if (s.reason != Status::WarmingUp) out.push_back(s);
   return out;
 }
 
@@ -52,9 +52,9 @@ TEST_F(AssemblyReplay, RecordsEveryFrame) {
   EXPECT_EQ(r.link_names.size(), 8u + 8u + 18u);
   EXPECT_EQ(r.radii.size(), r.frameCount() * r.link_names.size());
   for (std::size_t f = 0; f < r.frameCount(); ++f)
-    for (std::size_t a = 0; a < r.actor_names.size(); ++a) ASSERT_EQ(r.input(f, a), InputStatus::Ok) << f;
+    for (std::size_t a = 0; a < r.actor_names.size(); ++a) ASSERT_EQ(r.input(f, a), Status::Ok) << f;
   // Only the first frame is a warm-up stop.
-  EXPECT_EQ(r.monitor(0, 0).reason, StopReason::WarmingUp);
+  EXPECT_EQ(r.monitor(0, 0).reason, Status::WarmingUp);
   EXPECT_EQ(r.monitor(1, 0).state, MonitorState::Run);
 }
 
@@ -62,7 +62,7 @@ TEST_F(AssemblyReplay, Robot1StopsInPhase2AndResumesBeforePhase3) {
   const std::vector<StopInterval> stops = taskStops(*analytic_);
   ASSERT_FALSE(stops.empty());
   for (const StopInterval& s : stops) {
-    EXPECT_EQ(s.reason, StopReason::TooClose);
+    EXPECT_EQ(s.reason, Status::TooClose);
     EXPECT_FALSE(s.open);
     EXPECT_GE(s.start, 36.0) << "stop in phase 1 at " << s.start;
     EXPECT_LT(s.end, 68.0) << "still stopped in phase 3 at " << s.end;
@@ -74,7 +74,7 @@ TEST_F(AssemblyReplay, Robot1StopsInPhase2AndResumesBeforePhase3) {
   // While stopped the distance was below the threshold at the stop frame.
   const ReplayResult& r = *analytic_;
   for (const MonitorEvent& e : r.events[0]) {
-    if (e.reason == StopReason::TooClose) {
+    if (e.reason == Status::TooClose) {
       EXPECT_LT(e.distance, scenario_->monitor.threshold);
     }
   }

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -10,6 +11,7 @@
 
 #include "hriprox/error.hpp"
 #include "hriprox/io/scenario.hpp"
+#include "hriprox/safety_monitor.hpp"
 
 namespace hriprox {
 namespace {
@@ -172,6 +174,35 @@ TEST_F(ScenarioFiles, SpeedAndSeparationBlock) {
   msg = errorOf(write("negative.yaml", "monitor:\n  separation:\n    stopping_time: -0.3\n" + scenario(robot, "")));
   EXPECT_NE(msg.find("negative.yaml:3"), std::string::npos) << msg;
   EXPECT_NE(msg.find("monitor.separation.stopping_time"), std::string::npos) << msg;
+}
+
+TEST_F(ScenarioFiles, MonitorOptionsAreCheckedWithTheirLine) {
+  const std::string robot = "    motion: {waypoints: {start: {S1: 0}}}\n";
+  // Without a timeout the monitor derives one from the period (1.5 × 0.1 s).
+  const auto sc = io::readScenario(write("default.yaml", scenario(robot, "")));
+  EXPECT_FALSE(sc->monitor.timeout.has_value());
+  EXPECT_DOUBLE_EQ(SafetyMonitor(sc->monitor, sc->period).timeout(), 0.15);
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"threshold: .nan", "monitor.threshold"},   {"threshold: -0.5", "monitor.threshold"},
+      {"threshold: 0", "monitor.threshold"},      {"threshold: .inf", "monitor.threshold"},
+      {"hysteresis: .nan", "monitor.hysteresis"}, {"hysteresis: -0.1", "monitor.hysteresis"},
+      {"min_stop_time: .inf", "monitor.min_stop_time"}, {"timeout: 0", "monitor.timeout"},
+      {"timeout: .inf", "monitor.timeout"},       {"timeout: nan", "monitor.timeout"},
+      {"separation: {human_speed: .inf}", "monitor.separation.human_speed"}};
+  for (const auto& [line, field] : bad) {
+    const std::string msg = errorOf(write("bad.yaml", "monitor:\n  " + line + "\n" + scenario(robot, "")));
+    EXPECT_NE(msg.find("bad.yaml:2"), std::string::npos) << line << ": " << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << line << ": " << msg;
+  }
+  // A scenario built in code is checked by the same rule (Scenario::validate, and the monitor).
+  auto in_code = io::readScenario(write("ok.yaml", scenario(robot, "")));
+  in_code->monitor.threshold = std::nan("");
+  try {
+    in_code->validate();
+    ADD_FAILURE() << "a NaN threshold was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "monitor.threshold");
+  }
 }
 
 }  // namespace

@@ -36,14 +36,14 @@ TEST(SeparationReplay, ThresholdIsTheProtectiveDistanceOfTheRobotsSpeed) {
     EXPECT_EQ(fa.robot_speed, fb.robot_speed) << f;  // open loop: same motion, same speeds
     fastest = std::max(fastest, fb.robot_speed);
     // Open loop, same distances: whenever the fixed threshold stops for the distance, so does S_p.
-    if (fa.reason == StopReason::TooClose && fa.distance < 0.5) {
+    if (fa.reason == Status::TooClose && fa.distance < 0.5) {
       EXPECT_EQ(fb.state, MonitorState::Stop) << f;
     }
   }
   EXPECT_GT(fastest, 0.1);  // the robot does move, so S_p varies
   const auto first = [](const ReplayResult& r) {
     for (const StopInterval& s : stopIntervals(r, 0))
-      if (s.reason == StopReason::TooClose) return s.start;
+      if (s.reason == Status::TooClose) return s.start;
     return 1e9;
   };
   EXPECT_LT(first(b), first(a));

@@ -33,7 +33,7 @@ struct DemoArgs {
 std::vector<scenario::StopInterval> taskStops(const scenario::ReplayResult& r) {
   std::vector<scenario::StopInterval> out;
   for (const scenario::StopInterval& s : scenario::stopIntervals(r, 0))
-    if (!(s.reason == StopReason::WarmingUp && s.start == 0.0)) out.push_back(s);
+    if (!(s.reason == Status::WarmingUp && s.start == 0.0)) out.push_back(s);
   return out;
 }
 
@@ -44,7 +44,7 @@ std::string formatStops(const std::vector<scenario::StopInterval>& stops) {
   s.precision(2);
   for (std::size_t i = 0; i < stops.size(); ++i) {
     s << (i ? " " : "") << stops[i].start << "-" << stops[i].end << (stops[i].open ? "+" : "");
-    if (stops[i].reason != StopReason::TooClose) s << " (" << toString(stops[i].reason) << ")";
+    if (stops[i].reason != Status::TooClose) s << " (" << toString(stops[i].reason) << ")";
   }
   return s.str();
 }

@@ -51,7 +51,7 @@ inline Pa10HumanScene makePa10HumanScene(const std::string& models_dir,
   const Eigen::Isometry3d placement =
       Eigen::Translation3d(0.0, 0.85, 0.0) * Eigen::AngleAxisd(degrees(90.0), Eigen::Vector3d::UnitX());
   TrackerOptions tracking;
-  tracking.period = 0.01;
+  tracking.radius.period = 0.01;
   ActorTracker tracker(human, tracking);
   tracker.push(0.00, q, placement);
   tracker.push(0.01, q, placement);  // standing still: the dynamic radii are the surface radii

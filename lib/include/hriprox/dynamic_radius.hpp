@@ -17,11 +17,21 @@
 //    |ω|·r_surface term is what makes r − r_surface a bound on each point's travel, the
 //    quantity a speed-and-separation argument adds up.
 //  * Reachable: r = r_surface + e_p + min(v_max·T, (|v| + e_v)·T + ½·a_max·T²),
-//    T = Δt + reaction time + data age, with per-bone MotionLimits. The one model that also
-//    covers measurement and estimation error, under limits the user vouches for; see
-//    MotionLimits for why each term is an upper bound on its own.
+//    T = Δt + reaction time (+ data age, below), with per-bone MotionLimits. The one model
+//    that also covers measurement and estimation error, under limits the user vouches for;
+//    see MotionLimits for why each term is an upper bound on its own.
 // The first three do not cover velocity estimation error: that is the estimators' ε and the
 // safety threshold's business.
+//
+// Data age. The guarantees above hold for capsules computed from a frame taken at the time
+// they are used. When the newest accepted frame is `age` seconds old (frames lost or refused
+// since), the link may have moved for age + T since it was measured, so every motion term
+// takes the horizon T + age instead of T: Paper r = r_surface + |v|·(Δt + age), Conservative
+// and Reachable with T = Δt + reaction time + age. dynamicRadius takes the age (s, ≥ 0; 0 for
+// a fresh frame); ActorTracker::setDataAge applies it to an actor's current capsules, and the
+// replay does so in every frame whose measurement did not arrive or was refused. A radius
+// model added later gets the age the same way (its horizon is radiusHorizon(options, age)).
+// Static has no motion term and ignores the age.
 #pragma once
 
 #include <limits>
@@ -39,6 +49,9 @@ enum class RadiusModel {
 std::string_view toString(RadiusModel model);
 // Accepts "static", "paper", "conservative", "reachable"; returns false on anything else.
 bool parseRadiusModel(std::string_view text, RadiusModel& model);
+
+// The library's default sampling period (s): 100 Hz, the paper's suit.
+inline constexpr double kDefaultPeriod = 0.01;
 
 // What the Reachable model assumes of one bone (SI units). A rigid link's real surface lies in
 // its surface capsule, which moves with the link; a capsule whose segment ends each move by at
@@ -62,7 +75,7 @@ struct MotionLimits {
 
 struct RadiusOptions {
   RadiusModel model = RadiusModel::Paper;
-  double period = 0.01;           // sampling period Δt (s), > 0
+  double period = kDefaultPeriod; // sampling period Δt (s), > 0: the one place it is stated
   // Conservative and Reachable: horizon added to Δt (s), ≥ 0: the system's latency and, with
   // speed and separation monitoring, the robot's stopping time.
   double reaction_time = 0.0;
@@ -76,16 +89,17 @@ void validate(const RadiusOptions& options);
 // Throws InputError naming `field` when a limit is out of range (see MotionLimits).
 void validate(const MotionLimits& limits, std::string_view field = "limits");
 
-// The prediction horizon T of a model: 0 for Static, Δt for Paper, Δt + reaction time for
-// Conservative and Reachable (s), plus `age` (s), the age of the data at the decision, for
-// Reachable.
+// The prediction horizon T of a model (s): 0 for Static, Δt for Paper, Δt + reaction time for
+// Conservative and Reachable; plus `age` (s), the age of the data at the decision, for every
+// model but Static.
 double radiusHorizon(const RadiusOptions& options, double age = 0.0);
 
 // The dynamic radius (m) of a link of surface radius r_surface (m) whose larger end speed is
-// `link_speed` (m/s) and whose angular speed is `angular_speed` (rad/s). Reachable uses
-// `limits` (the bone's own; defaults to options.limits) and the data `age` (s, ≥ 0).
+// `link_speed` (m/s) and whose angular speed is `angular_speed` (rad/s), for data `age` s old
+// (s, ≥ 0; see "Data age" above). Reachable uses `limits` (the bone's own; defaults to
+// options.limits).
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
-                     double angular_speed);
+                     double angular_speed, double age = 0.0);
 double dynamicRadius(const RadiusOptions& options, double surface_radius, double link_speed,
                      double angular_speed, const MotionLimits& limits, double age = 0.0);
 

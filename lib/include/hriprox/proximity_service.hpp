@@ -171,7 +171,7 @@ class ProximityService {
   MotionCheck checkMotion(RobotId robot, std::span<const double> from,
                           std::span<const double> to, double margin, double tolerance = 1e-5,
                           std::size_t max_queries = 10000);
-  // True when every coordinate lies within its limits (inclusive).
+  // True when every coordinate lies within its limits (Skeleton::withinLimits, its tolerance).
   bool withinLimits(RobotId robot, std::span<const double> q) const;
 
   // Pairs of non-adjacent links of the robot closer than `distance` (m) at configuration q

@@ -1,106 +1,144 @@
 // The safety monitor of one robot (paper §5): STOP while the human–robot distance is below a
 // threshold, RUN again above it; fail safe on anything it cannot trust, with the reason.
+//
+// THE RULE. The robot may RUN in a cycle only if every line below holds. Otherwise it STOPs,
+// and the reason is that of the first line that fails (actors: the robot, then the humans of
+// the check in order):
+//   0. the options are valid ............................ (the constructor throws InputError)
+//   1. no step of the cycle raised an error ................................ internal_error
+//   2. the cycle's time is finite and later than the last cycle's ........... bad_timestamp
+//   3. every actor's frame of this cycle was accepted or is merely missing ... the frame's
+//      status (non_finite, wrong_size, bad_timestamp, out_of_limits, implausible, ...)
+//   4. every actor has accepted data (else late), not dated after the cycle's time (else
+//      bad_timestamp), and no older than the timeout (else late)
+//   5. every actor's rate estimators are warmed up ............................ warming_up
+//   6. every human of the check has a finite distance ........................ no_distance
+//   7. with speed and separation: the robot's speed is finite and >= 0 ........ non_finite
+//   8. the smallest of the distances, d, is >= the threshold (fixed, or S_p) ... too_close
+//   9. after a stop: d >= threshold + hysteresis .............................. too_close
+//  10. after a stop: stopped for at least min_stop_time ........................ holding
+// A stop begins at the time of the cycle that stopped; when that time was not trusted
+// (rule 2), at the next trusted cycle's. The first cycle's WarmingUp stop holds no time.
+// update() is written line by line after this rule.
 #pragma once
 
 #include <cstdint>
 #include <limits>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "hriprox/dynamic_radius.hpp"
 #include "hriprox/separation_distance.hpp"
+#include "hriprox/status.hpp"
 
 namespace hriprox {
 
 enum class MonitorState : std::uint8_t { Run, Stop };
 
-// Why the monitor is in its state. Everything but None, TooClose and Holding is a fail-safe
-// stop: the input could not be trusted.
-enum class StopReason : std::uint8_t {
-  None,          // RUN: fresh, valid data and the distance is clear
-  TooClose,      // distance below the threshold (or not yet above threshold + hysteresis)
-  Holding,       // distance clear again, but the minimum stop time has not elapsed
-  NonFinite,     // a frame held NaN or infinity
-  OutOfLimits,   // a joint coordinate outside its limits
-  BadTimestamp,  // a frame's time did not increase (duplicate, out of order)
-  WrongSize,     // a frame had the wrong number of coordinates
-  Implausible,   // a link moved faster than physically plausible (sensor jump)
-  Late,          // no accepted frame of an actor within the timeout
-  WarmingUp,     // rate estimators do not yet have enough history
-  NoDistance,    // the proximity query gave no usable distance
-};
-
 std::string_view toString(MonitorState state);  // "RUN", "STOP"
-std::string_view toString(StopReason reason);   // "none", "too_close", ... (snake_case)
-// True for the reasons that mean "input not trusted" (not TooClose/Holding/None).
-bool isFault(StopReason reason);
 
 struct MonitorOptions {
-  double threshold = 0.5;      // m: STOP when the distance is below (paper: 0.5 m)
-  double hysteresis = 0.0;     // m: resume only above threshold + hysteresis
-  double min_stop_time = 0.0;  // s: once stopped, stay stopped at least this long
-  // s: data older than this (time − newest accepted frame of the least fresh actor) is Late.
-  // Infinity disables the check.
-  double timeout = std::numeric_limits<double>::infinity();
+  double threshold = 0.5;      // m, > 0: STOP when the distance is below (paper: 0.5 m)
+  double hysteresis = 0.0;     // m, >= 0: after a stop, resume only at threshold + hysteresis
+  double min_stop_time = 0.0;  // s, >= 0: once stopped, stay stopped at least this long
+  // s, finite and > 0: data older than this (cycle time − an actor's newest accepted frame) is
+  // Late. Unset: 1.5 × the period given to the monitor (one missing frame is tolerated, two
+  // are not).
+  std::optional<double> timeout;
   // Speed and separation (ISO/TS 15066): when set, the threshold of each cycle is the
   // protective separation distance for the robot's current speed (MonitorInput::robot_speed)
   // instead of `threshold`; hysteresis and the minimum stop time apply as before.
   std::optional<SpeedSeparation> separation;
 };
 
-// What the monitor sees in one cycle. The caller (the replay, a controller loop) fills the
-// fault from its input checks; the monitor decides.
-struct MonitorInput {
-  double time = 0.0;  // s, monitor clock
-  // s: time of the least recent of the latest accepted frames of the actors involved;
-  // NaN when an actor has never delivered an accepted frame.
-  double data_time = 0.0;
-  // A fault detected upstream in this cycle (None when the frames were fine).
-  StopReason fault = StopReason::None;
-  double distance = std::numeric_limits<double>::quiet_NaN();  // m, signed, dynamic volumes
+// Throws InputError naming the field ("monitor.threshold", ...; `source` is the file, if any)
+// unless every option is finite, threshold > 0, hysteresis >= 0, min_stop_time >= 0, timeout
+// (when set) > 0, the separation parameters >= 0 and period > 0.
+void validate(const MonitorOptions& options, double period, const std::string& source = "");
+
+// One actor's data in a cycle.
+struct ActorInput {
+  // What became of its frame of this cycle: Ok, Dropped (judged by the data's age), or the
+  // reason it was refused.
+  Status frame = Status::Ok;
+  double data_time = std::numeric_limits<double>::quiet_NaN();  // s, newest accepted frame; NaN: none
+  bool warmed_up = false;  // its rate estimators have enough history
+};
+
+// One human of the check.
+struct HumanInput {
+  ActorInput data;
+  double distance = std::numeric_limits<double>::quiet_NaN();  // m, signed, robot–human; NaN: none
   std::string_view link_a;  // the closest pair, e.g. "robot1/W2" and "human/right_hand"
   std::string_view link_b;
-  // m/s: the robot's speed (its fastest link), used with MonitorOptions::separation; a
-  // non-finite or negative speed then stops the robot (NonFinite).
+};
+
+// What the monitor sees in one cycle; the caller (the replay, a controller loop) fills it.
+struct MonitorInput {
+  double time = 0.0;  // s, monitor clock
+  // A fault found outside the frames: InternalError when a step of the cycle raised, with
+  // its text in `message`. Ok otherwise.
+  Status fault = Status::Ok;
+  std::string_view message;
+  ActorInput robot;
+  std::span<const HumanInput> humans;
+  // m/s: the robot's speed (its fastest link), used with MonitorOptions::separation.
   double robot_speed = 0.0;
 };
 
 struct MonitorEvent {
   double time = 0.0;
   MonitorState state = MonitorState::Run;
-  StopReason reason = StopReason::None;
+  Status reason = Status::Ok;
   double distance = std::numeric_limits<double>::quiet_NaN();
   std::string link_a;
   std::string link_b;
+  std::string message;  // internal_error: what was raised
 };
 
 class SafetyMonitor {
  public:
-  // Starts in STOP (reason WarmingUp): a robot may only move after the first trusted frame.
-  explicit SafetyMonitor(MonitorOptions options = {});
+  // Starts in STOP (reason WarmingUp): a robot may only move after the first trusted cycle.
+  // `period` (s) is the cycle's nominal period, from which the default timeout is derived.
+  // Throws InputError for invalid options (validate).
+  explicit SafetyMonitor(MonitorOptions options = {}, double period = kDefaultPeriod);
 
   // One cycle. Records an event whenever the state or the reason changes. Returns the state.
   MonitorState update(const MonitorInput& input);
 
   MonitorState state() const { return state_; }
-  StopReason reason() const { return reason_; }
+  Status reason() const { return reason_; }
   // The threshold of the last cycle (m): `threshold`, or the protective separation distance.
   double threshold() const { return threshold_; }
+  // The last cycle's smallest distance over the humans (m): NaN when a human had none.
+  double distance() const { return distance_; }
+  // Index (into MonitorInput::humans) of the human at that distance; -1 when none.
+  int closestHuman() const { return closest_; }
+  double timeout() const { return timeout_; }  // s, in force
   const MonitorOptions& options() const { return options_; }
   const std::vector<MonitorEvent>& events() const { return events_; }
-  void clearEvents() { events_.clear(); }
+  void clearEvents() { events_.clear(); }  // keeps the capacity
   // Back to the initial STOP/WarmingUp state, no events.
   void reset();
 
  private:
-  void setState(const MonitorInput& input, MonitorState state, StopReason reason);
+  Status judge(const MonitorInput& input);
+  Status freshness(const ActorInput& actor, double time) const;
+  void setState(const MonitorInput& input, MonitorState state, Status reason, bool time_trusted);
   double initialThreshold() const;
 
   MonitorOptions options_;
+  double timeout_ = 0.0;
   MonitorState state_ = MonitorState::Stop;
-  StopReason reason_ = StopReason::WarmingUp;
+  Status reason_ = Status::WarmingUp;
   double threshold_ = 0.0;  // m: the last cycle's (before any: that of the robot at rest)
+  double distance_ = std::numeric_limits<double>::quiet_NaN();
+  int closest_ = -1;
+  double last_time_ = -std::numeric_limits<double>::infinity();  // the last trusted cycle's
+  // Start of the current stop; NaN: stopped at an untrusted time, set at the next trusted one.
   double stop_since_ = -std::numeric_limits<double>::infinity();
   bool started_ = false;  // the first cycle always records an event (the initial state)
   std::vector<MonitorEvent> events_;

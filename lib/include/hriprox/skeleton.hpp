@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -102,6 +103,13 @@ class Skeleton {
   int findNode(std::string_view name) const;        // -1 when absent
   int findCoordinate(std::string_view name) const;  // -1 when absent
   int findBone(std::string_view name) const;        // -1 when absent
+
+  // True when every coordinate lies within its limits widened by `tolerance` (rad or m; the
+  // default absorbs the rounding of limits converted from degrees). False for NaN. The one
+  // joint-limit check of the library (tracker, replay and ProximityService). q must have
+  // coordinateCount() entries.
+  static constexpr double kLimitTolerance = 1e-9;
+  bool withinLimits(std::span<const double> q, double tolerance = kLimitTolerance) const;
 
  private:
   std::vector<Node> nodes_;

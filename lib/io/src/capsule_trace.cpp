@@ -36,7 +36,7 @@ void recordCapsules(const scenario::ReplayEngine& engine, CapsuleTrace& t) {
   std::size_t l = 0;
   for (std::size_t a = 0; a < t.actor_names.size(); ++a) {
     const auto capsules = engine.tracker(a).capsules();
-    const bool updated = r.input(f, a) == scenario::InputStatus::Ok;
+    const bool updated = r.input(f, a) == Status::Ok;
     for (const Capsule& c : capsules) {
       float* v = t.values.data() + row + l * CapsuleTrace::kValues;
       if (updated || first) {

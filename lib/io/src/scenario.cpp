@@ -92,6 +92,12 @@ double wholeNumber(const Fields& f, std::string_view key, double fallback, doubl
   return v;
 }
 
+double finiteNonNegative(const Fields& f, std::string_view key, double fallback) {
+  const double v = f.number(key, fallback);
+  if (!(std::isfinite(v) && v >= 0.0)) f.fail(f.keyPath(key), f.lineOfKey(key), "a finite value >= 0");
+  return v;
+}
+
 Eigen::Isometry3d readPose(const Context& cx, const YAML::Node& node, const std::string& path) {
   Fields f = fieldsOf(cx, node, path);
   f.allowOnly({"position", "rpy"});
@@ -312,14 +318,14 @@ void readTracker(const Context& cx, const Fields& a, const Skeleton& skeleton, T
   t.max_window = static_cast<int>(wholeNumber(f, "max_window", t.max_window, 1, kMaxWindow));
   if (f.has("radius")) {
     const std::string r = f.string("radius");
-    if (!parseRadiusModel(r, t.radius))
+    if (!parseRadiusModel(r, t.radius.model))
       f.fail(f.keyPath("radius"), f.lineOfKey("radius"), "static, paper, conservative or reachable, got '" + r + "'");
   }
-  t.reaction_time = nonNegative(f, "reaction_time", t.reaction_time);
-  t.max_acceleration = nonNegative(f, "max_acceleration", t.max_acceleration);
+  t.radius.reaction_time = nonNegative(f, "reaction_time", t.radius.reaction_time);
+  t.radius.max_acceleration = nonNegative(f, "max_acceleration", t.radius.max_acceleration);
   // The reachable model's per-bone limits (models/limits/*.yaml), relative to the scenario.
   if (f.has("motion_limits")) t.bone_limits = limitsForBones(readMotionLimits(cx.resolve(f.string("motion_limits"))), skeleton);
-  if (t.radius == RadiusModel::Reachable && t.bone_limits.empty())
+  if (t.radius.model == RadiusModel::Reachable && t.bone_limits.empty())
     f.fail(f.keyPath("radius"), f.lineOfKey("radius"),
            "'motion_limits: FILE' beside 'radius: reachable' (the bounds it relies on, e.g. models/limits/human.yaml)");
 }
@@ -394,7 +400,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
     spec.noise_linear = nonNegative(n, "linear", 0.0);
     spec.noise_seed = static_cast<std::uint64_t>(wholeNumber(n, "seed", 1.0, 0, kMaxExactInteger));
   }
-  spec.max_link_speed = positive(a, "max_link_speed", std::numeric_limits<double>::infinity());
+  spec.tracker.max_link_speed = positive(a, "max_link_speed", spec.tracker.max_link_speed);
   return spec;
 }
 
@@ -494,24 +500,31 @@ std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const
     throw InputError(source, top.lineOfKey(e.field()), e.field(), e.expected());
   }
 
-  sc->monitor.timeout = 1.5 * sc->period;  // one missing frame is tolerated, two are not
+  // Without a timeout the monitor's default holds: 1.5 periods (one missing frame is
+  // tolerated, two are not). Every value is checked here, with its line, as
+  // hriprox::validate(MonitorOptions) checks it.
   if (top.has("monitor")) {
     Fields m = fieldsOf(cx, top.raw("monitor"), "monitor");
     m.allowOnly({"threshold", "hysteresis", "min_stop_time", "timeout", "separation"});
-    sc->monitor.threshold = m.number("threshold", sc->monitor.threshold);
-    sc->monitor.hysteresis = nonNegative(m, "hysteresis", 0.0);
-    sc->monitor.min_stop_time = nonNegative(m, "min_stop_time", 0.0);
-    sc->monitor.timeout = positive(m, "timeout", sc->monitor.timeout);
+    auto finite = [&](std::string_view key, double fallback, bool zero_ok, const char* expected) {
+      const double v = m.number(key, fallback);
+      if (!(std::isfinite(v) && (v > 0.0 || (zero_ok && v == 0.0)))) m.fail(m.keyPath(key), m.lineOfKey(key), expected);
+      return v;
+    };
+    sc->monitor.threshold = finite("threshold", sc->monitor.threshold, false, "a finite distance > 0 (m)");
+    sc->monitor.hysteresis = finite("hysteresis", 0.0, true, "a finite distance >= 0 (m)");
+    sc->monitor.min_stop_time = finite("min_stop_time", 0.0, true, "a finite time >= 0 (s)");
+    if (m.has("timeout")) sc->monitor.timeout = finite("timeout", 0.0, false, "a finite time > 0 (s)");
     if (m.has("separation")) {
       // Speed and separation monitoring (ISO/TS 15066): the threshold becomes S_p.
       Fields sep = fieldsOf(cx, m.raw("separation"), m.keyPath("separation"));
       sep.allowOnly({"human_speed", "reaction_time", "stopping_time", "intrusion", "uncertainty"});
       SpeedSeparation ssm;
-      ssm.human_speed = nonNegative(sep, "human_speed", ssm.human_speed);
-      ssm.reaction_time = nonNegative(sep, "reaction_time", ssm.reaction_time);
-      ssm.stopping_time = nonNegative(sep, "stopping_time", ssm.stopping_time);
-      ssm.intrusion = nonNegative(sep, "intrusion", ssm.intrusion);
-      ssm.uncertainty = nonNegative(sep, "uncertainty", ssm.uncertainty);
+      ssm.human_speed = finiteNonNegative(sep, "human_speed", ssm.human_speed);
+      ssm.reaction_time = finiteNonNegative(sep, "reaction_time", ssm.reaction_time);
+      ssm.stopping_time = finiteNonNegative(sep, "stopping_time", ssm.stopping_time);
+      ssm.intrusion = finiteNonNegative(sep, "intrusion", ssm.intrusion);
+      ssm.uncertainty = finiteNonNegative(sep, "uncertainty", ssm.uncertainty);
       sc->monitor.separation = ssm;
     }
   }

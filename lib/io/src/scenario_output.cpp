@@ -115,13 +115,15 @@ void writeEventsJson(const ReplayResult& r, std::ostream& out) {
   nlohmann::json events = nlohmann::json::array();
   for (std::size_t m = 0; m < r.events.size(); ++m) {
     for (const MonitorEvent& e : r.events[m]) {
-      events.push_back({{"robot", r.monitor_names[m]},
-                        {"time", e.time},
-                        {"state", std::string(toString(e.state))},
-                        {"reason", std::string(toString(e.reason))},
-                        {"distance", jnumber(e.distance)},
-                        {"link_a", e.link_a},
-                        {"link_b", e.link_b}});
+      nlohmann::json j{{"robot", r.monitor_names[m]},
+                       {"time", e.time},
+                       {"state", std::string(toString(e.state))},
+                       {"reason", std::string(toString(e.reason))},
+                       {"distance", jnumber(e.distance)},
+                       {"link_a", e.link_a},
+                       {"link_b", e.link_b}};
+      if (!e.message.empty()) j["message"] = e.message;  // internal_error: what was raised
+      events.push_back(std::move(j));
     }
   }
   out << nlohmann::json{{"scenario", r.scenario}, {"backend", r.backend}, {"events", events}}.dump(2) << '\n';

@@ -12,19 +12,6 @@
 
 namespace hriprox::scenario {
 
-std::string_view toString(InputStatus status) {
-  switch (status) {
-    case InputStatus::Ok: return "ok";
-    case InputStatus::Dropped: return "dropped";
-    case InputStatus::NonFinite: return "non_finite";
-    case InputStatus::WrongSize: return "wrong_size";
-    case InputStatus::BadTimestamp: return "bad_timestamp";
-    case InputStatus::OutOfLimits: return "out_of_limits";
-    case InputStatus::Implausible: return "implausible";
-  }
-  return "unknown";
-}
-
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -36,29 +23,6 @@ double threadCpuSeconds() {
   timespec ts{};
   clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
   return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
-}
-
-StopReason faultOf(InputStatus status) {
-  switch (status) {
-    case InputStatus::Ok:
-    case InputStatus::Dropped: return StopReason::None;  // missing data is judged by its age
-    case InputStatus::NonFinite: return StopReason::NonFinite;
-    case InputStatus::WrongSize: return StopReason::WrongSize;
-    case InputStatus::BadTimestamp: return StopReason::BadTimestamp;
-    case InputStatus::OutOfLimits: return StopReason::OutOfLimits;
-    case InputStatus::Implausible: return StopReason::Implausible;
-  }
-  return StopReason::NonFinite;
-}
-
-InputStatus statusOf(FrameStatus status) {
-  switch (status) {
-    case FrameStatus::Accepted: return InputStatus::Ok;
-    case FrameStatus::NonFinite: return InputStatus::NonFinite;
-    case FrameStatus::WrongSize: return InputStatus::WrongSize;
-    case FrameStatus::TimeNotIncreasing: return InputStatus::BadTimestamp;
-  }
-  return InputStatus::NonFinite;
 }
 
 }  // namespace
@@ -78,11 +42,15 @@ struct ReplayEngine::Impl {
     std::vector<double> prev_q;  // last accepted measured coordinates
     double prev_time = kNaN;
     double motion_time = 0.0;
-    double last_accepted = kNaN;
     std::mt19937_64 rng;
-    InputStatus status = InputStatus::Ok;
+    Status status = Status::Ok;  // what became of this frame's measurement
     bool paused = false;
     std::vector<double> fdm;  // finite-difference rate per coordinate (eq. 2)
+  };
+  struct CheckState {
+    std::vector<HumanInput> humans;  // one per human of the check, refilled every frame
+    std::vector<std::int32_t> link_a, link_b;  // their closest links (indices into link_names)
+    std::vector<Eigen::Vector3d> point_a, point_b;  // and the witness points (world, m)
   };
   struct TraceRef {
     std::size_t actor;
@@ -94,13 +62,28 @@ struct ReplayEngine::Impl {
   ReplayOptions options;
   std::vector<ActorState> actors;
   std::vector<SafetyMonitor> monitors;
+  std::vector<CheckState> checks;
   std::vector<TraceRef> trace_refs;
   ReplayResult result;
   std::size_t frame = 0;
   std::size_t frame_count = 0;
   DistanceResult query;
   std::normal_distribution<double> normal{0.0, 1.0};
+  std::string error;  // the first exception of the current frame ("": none)
+  Clock::duration in_backend{};  // of the current frame
+  std::size_t pair_tests = 0;    // of the current frame
   bool taken = false;
+
+  void measure(std::size_t i, double t);
+  void ageCapsules(ActorState& st, double t);
+  void queryCheck(std::size_t k);
+  void noteError(const char* what) {
+    if (error.empty()) error = (what && *what) ? what : "unknown exception";
+  }
+  ActorInput actorInput(std::size_t a) const {
+    const ActorState& st = actors[a];
+    return {st.status, st.tracker.time(), st.tracker.warmedUp()};
+  }
 };
 
 ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique_ptr<ProximityBackend> backend,
@@ -123,7 +106,7 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
   for (std::size_t i = 0; i < sc.actors.size(); ++i) {
     const ActorSpec& spec = sc.actors[i];
     TrackerOptions topt = spec.tracker;
-    topt.period = sc.period;
+    topt.radius.period = sc.period;
     Impl::ActorState st(ActorTracker(spec.skeleton, topt));
     std::vector<std::string> links;
     for (const Bone& b : spec.skeleton->bones()) links.push_back(b.name);
@@ -139,8 +122,15 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
     m.actors.push_back(std::move(st));
   }
   for (const Check& c : sc.checks) {
-    m.monitors.emplace_back(sc.monitor);
+    m.monitors.emplace_back(sc.monitor, sc.period);
     r.monitor_names.push_back(sc.actors[c.robot].name);
+    Impl::CheckState cs;
+    cs.humans.resize(c.humans.size());
+    cs.link_a.assign(c.humans.size(), -1);
+    cs.link_b.assign(c.humans.size(), -1);
+    cs.point_a.assign(c.humans.size(), Eigen::Vector3d::Constant(kNaN));
+    cs.point_b.assign(c.humans.size(), Eigen::Vector3d::Constant(kNaN));
+    m.checks.push_back(std::move(cs));
   }
   r.events.resize(m.monitors.size());
 
@@ -165,6 +155,7 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
   r.inputs.reserve(m.frame_count * m.actors.size());
   if (m.options.record_radii) r.radii.reserve(m.frame_count * r.link_names.size());
   m.query.pairs.reserve(64);
+  m.error.reserve(256);
 }
 
 ReplayEngine::~ReplayEngine() = default;
@@ -179,6 +170,95 @@ ActorId ReplayEngine::backendActor(std::size_t actor) const { return impl_->acto
 const SafetyMonitor& ReplayEngine::monitor(std::size_t m) const { return impl_->monitors.at(m); }
 double ReplayEngine::motionTime(std::size_t actor) const { return impl_->actors.at(actor).motion_time; }
 
+// One actor's measured frame → boundary checks (the tracker's, and no future dates) → tracker
+// → backend. A frame that brings no accepted data ages the actor's capsules instead.
+void ReplayEngine::Impl::measure(std::size_t i, double t) {
+  ActorState& st = actors[i];
+  st.status = Status::InternalError;  // until this function returns normally
+  const ActorSpec& spec = scenario->actors[i];
+  const Skeleton& sk = *spec.skeleton;
+  if (spec.motion)
+    spec.motion->sample(st.motion_time, st.q);
+  else
+    std::fill(st.q.begin(), st.q.end(), 0.0);
+  if (spec.noise_angular > 0.0 || spec.noise_linear > 0.0) {
+    for (std::size_t c = 0; c < st.q.size(); ++c) {
+      const double sd = sk.coordinates()[c].angular ? spec.noise_angular : spec.noise_linear;
+      if (sd > 0.0) st.q[c] += sd * normal(st.rng);
+    }
+  }
+  MeasuredFrame mf;
+  mf.frame = frame;
+  mf.actor = i;
+  mf.time = t;
+  mf.q = st.q;
+  mf.base = spec.root_path.empty() ? spec.base : Eigen::Isometry3d(spec.root_path.pose(t) * spec.base);
+  if (options.inject) options.inject(mf);
+  Status status = Status::Dropped;
+  if (!mf.drop) status = mf.time > t ? Status::BadTimestamp : st.tracker.push(mf.time, mf.q, mf.base);
+  if (status != Status::Ok && status != Status::Implausible) {
+    ageCapsules(st, t);
+    st.status = status;
+    return;
+  }
+  if (std::isfinite(st.prev_time) && mf.time > st.prev_time) {
+    for (std::size_t c = 0; c < mf.q.size(); ++c) st.fdm[c] = (mf.q[c] - st.prev_q[c]) / (mf.time - st.prev_time);
+  }
+  std::copy(mf.q.begin(), mf.q.end(), st.prev_q.begin());
+  st.prev_time = mf.time;
+  // A frame dated before the replay's clock is as old as that difference.
+  st.tracker.setDataAge(t - mf.time);
+  const auto b0 = Clock::now();
+  backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii());
+  in_backend += Clock::now() - b0;
+  st.status = status;
+}
+
+// Data age (dynamic_radius.hpp): the newest accepted frame is t − time() old, so its radii
+// must cover that much longer. Before any accepted frame there is nothing to age.
+void ReplayEngine::Impl::ageCapsules(ActorState& st, double t) {
+  const double last = st.tracker.time();
+  if (std::isnan(last)) return;
+  st.tracker.setDataAge(t - last);
+  const auto b0 = Clock::now();
+  backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii());
+  in_backend += Clock::now() - b0;
+}
+
+// The distance of check k's robot to each of its humans, each on its own: a human whose
+// query finds nothing (or throws) keeps a NaN distance, which the monitor never masks.
+void ReplayEngine::Impl::queryCheck(std::size_t k) {
+  const Check& check = scenario->checks[k];
+  CheckState& cs = checks[k];
+  const ActorState& robot = actors[check.robot];
+  const DistanceRequest request;
+  for (std::size_t j = 0; j < check.humans.size(); ++j) {
+    const std::size_t h = check.humans[j];
+    HumanInput& in = cs.humans[j];
+    in.data = actorInput(h);
+    in.distance = kNaN;
+    in.link_a = in.link_b = {};
+    cs.link_a[j] = cs.link_b[j] = -1;
+    cs.point_a[j] = cs.point_b[j] = Eigen::Vector3d::Constant(kNaN);
+  }
+  for (std::size_t j = 0; j < check.humans.size(); ++j) {
+    const std::size_t h = check.humans[j];
+    const auto b0 = Clock::now();
+    backend->distance(robot.id, actors[h].id, request, query);
+    in_backend += Clock::now() - b0;
+    pair_tests += query.pair_tests;
+    if (!query.found) continue;
+    HumanInput& in = cs.humans[j];
+    in.distance = query.minimum.distance;
+    cs.link_a[j] = static_cast<std::int32_t>(result.actor_first_link[check.robot] + query.minimum.a.link);
+    cs.link_b[j] = static_cast<std::int32_t>(result.actor_first_link[h] + query.minimum.b.link);
+    cs.point_a[j] = query.minimum.point_a;
+    cs.point_b[j] = query.minimum.point_b;
+    in.link_a = result.link_names[static_cast<std::size_t>(cs.link_a[j])];
+    in.link_b = result.link_names[static_cast<std::size_t>(cs.link_b[j])];
+  }
+}
+
 void ReplayEngine::step() {
   Impl& m = *impl_;
   if (m.taken || m.frame >= m.frame_count) return;
@@ -186,127 +266,69 @@ void ReplayEngine::step() {
   ReplayResult& r = m.result;
   const auto frame_start = Clock::now();
   const double cpu_start = threadCpuSeconds();
-  Clock::duration in_backend{};
+  m.in_backend = {};
+  m.pair_tests = 0;
+  m.error.clear();
   const double t = static_cast<double>(m.frame) * sc.period;
 
-  // 1. Every actor's measured frame → checks → tracker → backend.
+  // An exception anywhere below is caught where it arises: that actor or check is marked, the
+  // frame's monitors all STOP with internal_error (rule 1), and the replay goes on.
+  // 1. Every actor's measured frame.
   for (std::size_t i = 0; i < m.actors.size(); ++i) {
-    Impl::ActorState& st = m.actors[i];
-    const ActorSpec& spec = sc.actors[i];
-    const Skeleton& sk = *spec.skeleton;
-    if (spec.motion)
-      spec.motion->sample(st.motion_time, st.q);
-    else
-      std::fill(st.q.begin(), st.q.end(), 0.0);
-    if (spec.noise_angular > 0.0 || spec.noise_linear > 0.0) {
-      for (std::size_t c = 0; c < st.q.size(); ++c) {
-        const double sd = sk.coordinates()[c].angular ? spec.noise_angular : spec.noise_linear;
-        if (sd > 0.0) st.q[c] += sd * m.normal(st.rng);
-      }
+    try {
+      m.measure(i, t);
+    } catch (const std::exception& e) {
+      m.noteError(e.what());
+    } catch (...) {
+      m.noteError(nullptr);
     }
-    MeasuredFrame mf;
-    mf.frame = m.frame;
-    mf.actor = i;
-    mf.time = t;
-    mf.q = st.q;
-    mf.base = spec.root_path.empty() ? spec.base : Eigen::Isometry3d(spec.root_path.pose(t) * spec.base);
-    if (m.options.inject) m.options.inject(mf);
-    if (mf.drop) {
-      st.status = InputStatus::Dropped;
-      continue;
-    }
-    st.status = InputStatus::Ok;
-    if (mf.q.size() != sk.coordinateCount()) st.status = InputStatus::WrongSize;
-    if (st.status == InputStatus::Ok) {
-      // The tracker refuses non-finite values itself; limits are a property of the model.
-      constexpr double kLimitTolerance = 1e-9;
-      for (std::size_t c = 0; c < mf.q.size(); ++c) {
-        const Coordinate& co = sk.coordinates()[c];
-        if (mf.q[c] < co.lower - kLimitTolerance || mf.q[c] > co.upper + kLimitTolerance) {
-          st.status = InputStatus::OutOfLimits;
-          break;
-        }
-      }
-    }
-    if (st.status == InputStatus::Ok) st.status = statusOf(st.tracker.push(mf.time, mf.q, mf.base));
-    if (st.status != InputStatus::Ok) continue;
-    for (double v : st.tracker.linkSpeeds()) {
-      if (!(v <= spec.max_link_speed)) {
-        st.status = InputStatus::Implausible;
-        break;
-      }
-    }
-    if (std::isfinite(st.prev_time) && mf.time > st.prev_time) {
-      for (std::size_t c = 0; c < mf.q.size(); ++c) st.fdm[c] = (mf.q[c] - st.prev_q[c]) / (mf.time - st.prev_time);
-    }
-    std::copy(mf.q.begin(), mf.q.end(), st.prev_q.begin());
-    st.prev_time = mf.time;
-    st.last_accepted = mf.time;
-    const auto b0 = Clock::now();
-    m.backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii());
-    in_backend += Clock::now() - b0;
   }
 
-  // 2. Every monitored robot: distance to its humans, trust, decision.
-  std::size_t pair_tests = 0;
-  const DistanceRequest request;
+  // 2. Every monitored robot: distance to each of its humans.
+  for (std::size_t k = 0; k < m.monitors.size(); ++k) {
+    try {
+      m.queryCheck(k);
+    } catch (const std::exception& e) {
+      m.noteError(e.what());
+    } catch (...) {
+      m.noteError(nullptr);
+    }
+  }
+
+  // 3. Every monitor decides (safety_monitor.hpp, the rule).
   for (std::size_t k = 0; k < m.monitors.size(); ++k) {
     const Check& check = sc.checks[k];
+    const Impl::CheckState& cs = m.checks[k];
+    const Impl::ActorState& robot = m.actors[check.robot];
     MonitorInput in;
     in.time = t;
-    double data_time = std::numeric_limits<double>::infinity();
-    StopReason fault = StopReason::None;
-    auto involve = [&](std::size_t a) {
-      const Impl::ActorState& st = m.actors[a];
-      if (!std::isnan(st.last_accepted)) data_time = std::min(data_time, st.last_accepted);
-      if (fault == StopReason::None) fault = faultOf(st.status);
-      if (fault == StopReason::None && !std::isnan(st.last_accepted) && !st.tracker.warmedUp())
-        fault = StopReason::WarmingUp;
-    };
-    involve(check.robot);
-    bool never = std::isnan(m.actors[check.robot].last_accepted);
-    for (std::size_t h : check.humans) {
-      involve(h);
-      never = never || std::isnan(m.actors[h].last_accepted);
-    }
-    in.data_time = never ? kNaN : data_time;
-    in.fault = fault;
-    MonitorRecord rec;
-    rec.distance = kNaN;
-    const Impl::ActorState& robot = m.actors[check.robot];
-    for (std::size_t h : check.humans) {
-      const auto b0 = Clock::now();
-      m.backend->distance(robot.id, m.actors[h].id, request, m.query);
-      in_backend += Clock::now() - b0;
-      pair_tests += m.query.pair_tests;
-      if (m.query.found && !(m.query.minimum.distance >= rec.distance)) {
-        rec.distance = m.query.minimum.distance;
-        rec.link_a = static_cast<std::int32_t>(r.actor_first_link[check.robot] + m.query.minimum.a.link);
-        rec.link_b = static_cast<std::int32_t>(r.actor_first_link[h] + m.query.minimum.b.link);
-        rec.point_a = m.query.minimum.point_a;
-        rec.point_b = m.query.minimum.point_b;
-      }
-    }
-    in.distance = rec.distance;
-    rec.robot_speed = 0.0;
-    for (const double v : robot.tracker.linkSpeeds()) rec.robot_speed = std::max(rec.robot_speed, v);
-    in.robot_speed = rec.robot_speed;
-    if (rec.link_a >= 0) {
-      in.link_a = r.link_names[static_cast<std::size_t>(rec.link_a)];
-      in.link_b = r.link_names[static_cast<std::size_t>(rec.link_b)];
-    }
+    in.fault = m.error.empty() ? Status::Ok : Status::InternalError;
+    in.message = m.error;
+    in.robot = m.actorInput(check.robot);
+    in.humans = cs.humans;
+    in.robot_speed = robot.tracker.maxLinkSpeed();
     SafetyMonitor& mon = m.monitors[k];
-    const std::size_t before = mon.events().size();
+    MonitorRecord rec;
     rec.state = mon.update(in);
     rec.reason = mon.reason();
     rec.threshold = mon.threshold();
-    if (mon.events().size() != before) r.events[k].push_back(mon.events().back());
+    rec.distance = mon.distance();
+    rec.robot_speed = in.robot_speed;
+    if (mon.closestHuman() >= 0) {
+      rec.link_a = cs.link_a[static_cast<std::size_t>(mon.closestHuman())];
+      rec.link_b = cs.link_b[static_cast<std::size_t>(mon.closestHuman())];
+      rec.point_a = cs.point_a[static_cast<std::size_t>(mon.closestHuman())];
+      rec.point_b = cs.point_b[static_cast<std::size_t>(mon.closestHuman())];
+    }
+    // The monitor's own list is drained every frame, so it never grows in a long run.
+    for (const MonitorEvent& e : mon.events()) r.events[k].push_back(e);
+    mon.clearEvents();
     r.monitors.push_back(rec);
     m.actors[check.robot].paused =
         m.options.closed_loop && check.pause_when_stopped && rec.state == MonitorState::Stop;
   }
 
-  // 3. Records, then advance the motion clocks (a stopped robot holds where it is).
+  // 4. Records, then advance the motion clocks (a stopped robot holds where it is).
   for (std::size_t i = 0; i < m.actors.size(); ++i) {
     Impl::ActorState& st = m.actors[i];
     r.inputs.push_back(st.status);
@@ -317,15 +339,15 @@ void ReplayEngine::step() {
   for (std::size_t k = 0; k < m.trace_refs.size(); ++k) {
     const Impl::ActorState& st = m.actors[m.trace_refs[k].actor];
     const std::size_t c = m.trace_refs[k].coordinate;
-    const bool ok = st.status == InputStatus::Ok || st.status == InputStatus::Implausible;
+    const bool ok = st.status == Status::Ok || st.status == Status::Implausible;
     r.traces[k].value.push_back(ok ? st.prev_q[c] : kNaN);
     r.traces[k].rate.push_back(st.tracker.warmedUp() ? st.tracker.rates()[c] : kNaN);
     r.traces[k].fdm_rate.push_back(ok ? st.fdm[c] : kNaN);
   }
   FrameRecord fr;
   fr.time = t;
-  fr.pair_tests = pair_tests;
-  fr.query_seconds = seconds(in_backend);
+  fr.pair_tests = m.pair_tests;
+  fr.query_seconds = seconds(m.in_backend);
   fr.frame_seconds = seconds(Clock::now() - frame_start);
   fr.frame_cpu_seconds = threadCpuSeconds() - cpu_start;
   r.frames.push_back(fr);
@@ -348,75 +370,6 @@ ReplayResult replayScenario(std::shared_ptr<const Scenario> scenario, std::uniqu
   ReplayEngine engine(std::move(scenario), std::move(backend), std::move(options));
   engine.run();
   return engine.takeResult();
-}
-
-// ---------------------------------------------------------------- summaries
-
-std::vector<StopInterval> stopIntervals(const ReplayResult& result, std::size_t monitor) {
-  std::vector<StopInterval> out;
-  if (monitor >= result.monitor_names.size()) return out;
-  bool stopped = false;
-  for (std::size_t f = 0; f < result.frameCount(); ++f) {
-    const MonitorRecord& rec = result.monitor(f, monitor);
-    const double t = result.frames[f].time;
-    if (rec.state == MonitorState::Stop && !stopped) {
-      out.push_back({t, t, rec.reason, true});
-      stopped = true;
-    } else if (rec.state == MonitorState::Run && stopped) {
-      out.back().end = t;
-      out.back().open = false;
-      stopped = false;
-    }
-  }
-  if (stopped && !result.frames.empty()) out.back().end = result.frames.back().time;
-  return out;
-}
-
-TimingStats timingStats(std::vector<double> s) {
-  TimingStats st;
-  if (s.empty()) return st;
-  std::sort(s.begin(), s.end());
-  auto at = [&](double p) {
-    const std::size_t i = static_cast<std::size_t>(std::ceil(p * static_cast<double>(s.size()))) - 1;
-    return s[std::min(i, s.size() - 1)];
-  };
-  st.median = s.size() % 2 ? s[s.size() / 2] : 0.5 * (s[s.size() / 2 - 1] + s[s.size() / 2]);
-  st.p99 = at(0.99);
-  st.max = s.back();
-  double sum = 0.0;
-  for (double v : s) sum += v;
-  st.mean = sum / static_cast<double>(s.size());
-  return st;
-}
-
-FrameTimings frameTimings(const ReplayResult& result) {
-  std::vector<double> wall, cpu, query;
-  wall.reserve(result.frames.size());
-  cpu.reserve(result.frames.size());
-  query.reserve(result.frames.size());
-  for (const FrameRecord& f : result.frames) {
-    wall.push_back(f.frame_seconds);
-    cpu.push_back(f.frame_cpu_seconds);
-    query.push_back(f.query_seconds);
-  }
-  return {timingStats(std::move(wall)), timingStats(std::move(cpu)), timingStats(std::move(query))};
-}
-
-double minimumDistance(const ReplayResult& result, std::size_t monitor) {
-  double best = kNaN;
-  if (monitor >= result.monitor_names.size()) return best;
-  for (std::size_t f = 0; f < result.frameCount(); ++f) {
-    const double d = result.monitor(f, monitor).distance;
-    if (std::isfinite(d) && !(d >= best)) best = d;
-  }
-  return best;
-}
-
-double meanPairTests(const ReplayResult& result) {
-  if (result.frames.empty()) return 0.0;
-  double sum = 0.0;
-  for (const FrameRecord& f : result.frames) sum += static_cast<double>(f.pair_tests);
-  return sum / static_cast<double>(result.frames.size());
 }
 
 }  // namespace hriprox::scenario

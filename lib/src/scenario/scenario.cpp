@@ -69,13 +69,7 @@ void Scenario::validate() const {
       if (checks[j].robot == c.robot)
         throw InputError(source, 0, field + ".robot", "one check per robot (list every human in it)");
   }
-  const MonitorOptions& m = monitor;
-  if (!std::isfinite(m.threshold)) throw InputError(source, 0, "monitor.threshold", "a finite distance (m)");
-  if (!(m.hysteresis >= 0.0) || !std::isfinite(m.hysteresis))
-    throw InputError(source, 0, "monitor.hysteresis", "a distance >= 0 (m)");
-  if (!(m.min_stop_time >= 0.0) || !std::isfinite(m.min_stop_time))
-    throw InputError(source, 0, "monitor.min_stop_time", "a time >= 0 (s)");
-  if (!(m.timeout > 0.0)) throw InputError(source, 0, "monitor.timeout", "a time > 0 (s)");
+  hriprox::validate(monitor, period, source);
 }
 
 }  // namespace hriprox::scenario

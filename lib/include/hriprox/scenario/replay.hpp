@@ -1,6 +1,18 @@
 // The replay engine: runs a scenario frame by frame through one ActorTracker per actor, a
 // proximity backend and one SafetyMonitor per monitored robot, closing the loop (a stopped
-// robot's trajectory pauses), and records every frame. Used by `hriprox replay`, `hriprox
+// robot's trajectory pauses), and records every frame.
+//
+// Each frame at time t = frame · period:
+//  1. every actor's measured frame enters at the tracker's boundary (ActorTracker::push: size,
+//     finite values, joint limits, increasing time, finite outputs, plausible speed); a frame
+//     dated after t is bad_timestamp. A frame that brings no accepted data (dropped or
+//     refused) ages the actor's capsules: radii for the horizon Δt + (t − newest accepted
+//     frame), dynamic_radius.hpp "Data age", until the monitor's timeout stops the robot;
+//  2. each check queries its robot against each of its humans separately;
+//  3. each monitor applies the rule of safety_monitor.hpp to the robot's and the humans' data.
+// An exception in any of these (a backend, a motion source, the inject hook) is caught: every
+// monitor of that frame STOPs with internal_error (its text in the event), the frame has its
+// records, and the replay goes on with the next frame. Used by `hriprox replay`, `hriprox
 // demo`, `hriprox compare` (one engine per backend, the same scenario) and the tests.
 #pragma once
 
@@ -20,18 +32,6 @@
 #include "hriprox/scenario/scenario.hpp"
 
 namespace hriprox::scenario {
-
-// What became of one actor's measured frame.
-enum class InputStatus : std::uint8_t {
-  Ok,            // accepted by the tracker
-  Dropped,       // never arrived (fault injection / lost packet)
-  NonFinite,     // refused: NaN or infinity
-  WrongSize,     // refused: wrong number of coordinates
-  BadTimestamp,  // refused: time not increasing (duplicate, out of order, frozen sensor)
-  OutOfLimits,   // refused: a coordinate outside its joint limits
-  Implausible,   // accepted by the tracker, but a link moved faster than max_link_speed
-};
-std::string_view toString(InputStatus status);  // "ok", "dropped", "non_finite", ...
 
 // A measured frame on its way to the tracker; ReplayOptions::inject may change or drop it.
 struct MeasuredFrame {
@@ -57,14 +57,14 @@ struct ReplayOptions {
 
 // The monitor's view of one frame (one per monitored robot).
 struct MonitorRecord {
-  double distance = 0.0;      // m, min signed distance robot–humans (NaN when none)
+  double distance = 0.0;      // m, min signed distance robot–humans (NaN when a human had none)
   std::int32_t link_a = -1;   // index into ReplayResult::link_names (robot side), -1: none
   std::int32_t link_b = -1;   // (human side)
   // Witness points of that distance on the two dynamic surfaces (world, m); NaN when none.
   Eigen::Vector3d point_a = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d point_b = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   MonitorState state = MonitorState::Stop;
-  StopReason reason = StopReason::WarmingUp;
+  Status reason = Status::WarmingUp;
   double threshold = 0.0;     // m, the monitor's threshold in this frame (fixed or S_p)
   double robot_speed = 0.0;   // m/s, the robot's fastest link (what S_p is computed from)
 };
@@ -89,7 +89,7 @@ struct Trace {
 struct StopInterval {
   double start = 0.0;  // s, first STOP frame
   double end = 0.0;    // s, first RUN frame after it (or the last frame's time if none)
-  StopReason reason = StopReason::TooClose;  // reason of the first STOP frame
+  Status reason = Status::TooClose;  // reason of the first STOP frame
   bool open = false;   // still stopped at the end of the replay
 };
 
@@ -103,7 +103,7 @@ struct ReplayResult {
   std::vector<std::string> monitor_names;    // the robot of each check
   std::vector<FrameRecord> frames;
   std::vector<MonitorRecord> monitors;       // frame-major: frames × monitor_names
-  std::vector<InputStatus> inputs;           // frame-major: frames × actor_names
+  std::vector<Status> inputs;                // frame-major: frames × actor_names (status.hpp)
   std::vector<double> radii;                 // frame-major: frames × link_names (if recorded)
   std::vector<Trace> traces;
   std::vector<std::vector<MonitorEvent>> events;  // per monitor
@@ -112,7 +112,7 @@ struct ReplayResult {
   const MonitorRecord& monitor(std::size_t frame, std::size_t m) const {
     return monitors[frame * monitor_names.size() + m];
   }
-  InputStatus input(std::size_t frame, std::size_t actor) const {
+  Status input(std::size_t frame, std::size_t actor) const {
     return inputs[frame * actor_names.size() + actor];
   }
   double radius(std::size_t frame, std::size_t link) const {
@@ -151,8 +151,9 @@ class ReplayEngine {
   std::size_t frameCount() const;
   std::size_t framesDone() const;
   bool done() const { return framesDone() == frameCount(); }
-  // Runs the next frame and appends its records. No heap allocation once the first frames
-  // ran (records are reserved up front), except for monitor events on state changes.
+  // Runs the next frame and appends its records. Never throws for what happens in the frame
+  // (see above). No heap allocation once the first frames ran (records are reserved up
+  // front), except for monitor events on state changes and exception texts.
   void step();
   // Runs the remaining frames; returns the records.
   const ReplayResult& run();

@@ -33,14 +33,15 @@ struct ActorSpec {
   RootPath root_path;
   // Joint coordinates over motion time; null holds the zero pose.
   std::shared_ptr<const MotionSource> motion;
+  // The actor's pipeline, including its jump bound (tracker.max_link_speed, m/s: a faster link
+  // makes the frame implausible, a fail-safe STOP). The replay sets tracker.radius.period to
+  // the scenario's period.
   TrackerOptions tracker;
   // Measurement noise added to the coordinates each frame (standard deviations; angular
   // coordinates in rad, linear in m), reproducible from the seed.
   double noise_angular = 0.0;
   double noise_linear = 0.0;
   std::uint64_t noise_seed = 1;
-  // Faster links than this (m/s) make a frame implausible (a sensor jump): fail-safe STOP.
-  double max_link_speed = std::numeric_limits<double>::infinity();
 };
 
 // One monitored robot and the humans it is checked against; one SafetyMonitor each.
@@ -79,7 +80,8 @@ struct Scenario {
   int findActor(std::string_view name) const;
   // Number of frames the replay runs: floor(duration / period + 1e-9) + 1.
   std::size_t frameCount() const;
-  // Throws InputError when the scenario is not consistent (sizes, indices, period).
+  // Throws InputError when the scenario is not consistent (sizes, indices, period, the
+  // monitor's options: hriprox::validate(MonitorOptions)).
   void validate() const;
 };
 

@@ -15,10 +15,14 @@ namespace hriprox::io {
 // witness points of min_distance on the robot's and the human's dynamic surface, world, m) of
 // the first monitor (further monitors add the same columns prefixed "<robot>:"); pair_tests; frame_us, query_us,
 // frame_cpu_us (wall, backend and CPU time of the frame, µs); one
-// "input:<actor>" column per actor (ok, dropped, non_finite, ...), one dynamic-radius column
+// "input:<actor>" column per actor; state is RUN or STOP, and reason and input:<actor> are
+// spelled as hriprox::toString(Status) (status.hpp: ok, too_close, dropped, non_finite, ...,
+// internal_error), the same words as events.json and summary.json. One dynamic-radius column
 // per link "<actor>/<link>" (m), and per trace "<name>:value", "<name>:rate",
 // "<name>:fdm_rate". Distances and radii in metres; an absent value is empty.
 void writeFramesCsv(const scenario::ReplayResult& result, std::ostream& out);
+// events.json: {scenario, backend, events: [{robot, time, state, reason, distance, link_a,
+// link_b[, message]}]}; message is the text of what was raised, for internal_error.
 void writeEventsJson(const scenario::ReplayResult& result, std::ostream& out);
 void writeSummaryJson(const scenario::ReplayResult& result, std::ostream& out);
 
