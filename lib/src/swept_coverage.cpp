@@ -59,7 +59,7 @@ CoverageStats sweptCoverage(const Recording& recording, std::size_t every, Track
   if (frames < 3 * every + 1)
     throw InputError("", 0, "recording.frames", "at least " + std::to_string(3 * every + 1) + " frames for a step of " +
                                                     std::to_string(every) + ", got " + std::to_string(frames));
-  options.period = static_cast<double>(every) * recording.frame_time;
+  options.radius.period = static_cast<double>(every) * recording.frame_time;
   ActorTracker tracker(recording.skeleton, options);
   const std::vector<Capsule> surface = surfaceCapsules(recording);
   const std::size_t bones = recording.skeleton->bones().size();
@@ -71,7 +71,7 @@ CoverageStats sweptCoverage(const Recording& recording, std::size_t every, Track
   for (std::size_t k = 0; k + every < frames; k += every) {
     if (progress && (k / every) % 64 == 0) progress(k, frames);
     const double t = static_cast<double>(k) * recording.frame_time;
-    if (tracker.push(t, recording.frame(k), Eigen::Isometry3d::Identity()) != FrameStatus::Accepted)
+    if (tracker.push(t, recording.frame(k), Eigen::Isometry3d::Identity()) != Status::Ok)
       throw InputError("", 0, "recording.frames", "frame " + std::to_string(k) + " refused by the tracker");
     if (k < 2 * every) continue;  // the estimators' first frames
     const std::span<const Capsule> dynamic = tracker.capsules();

@@ -61,7 +61,7 @@ TEST_F(CoverageCli, JsonEqualsTheLibrary) {
     for (const RadiusModel model : {RadiusModel::Paper, RadiusModel::Reachable}) {
       const nlohmann::json& row = j["modes"][k++];
       TrackerOptions o;
-      o.radius = model;
+      o.radius.model = model;
       o.bone_limits = limits;
       const CoverageStats c = sweptCoverage(rec, static_cast<std::size_t>(std::lround(period / 0.01)), o);
       EXPECT_EQ(row["mode"], model == RadiusModel::Paper ? "eq1" : "reachable");

@@ -53,11 +53,16 @@ TEST(ReachableRadius, DataAgeLengthensTheHorizon) {
   l.max_speed = 3.0;
   EXPECT_NEAR(radiusHorizon(o, 0.02), 0.03, 1e-16);
   EXPECT_NEAR(dynamicRadius(o, 0.1, 0.0, 0.0, l, 0.02), 0.1 + 3.0 * 0.03, 1e-15);
-  // Only the reachable model takes the age; the others keep their horizon.
+  // Every model with a motion term takes the age the same way (eq. 1: Δt + age); Static has
+  // no motion term and ignores it.
   RadiusOptions paper = o;
   paper.model = RadiusModel::Paper;
-  EXPECT_EQ(radiusHorizon(paper, 0.02), 0.01);
-  EXPECT_EQ(dynamicRadius(paper, 0.1, 1.0, 0.0, l, 0.02), dynamicRadius(paper, 0.1, 1.0, 0.0));
+  EXPECT_NEAR(radiusHorizon(paper, 0.02), 0.03, 1e-16);
+  EXPECT_NEAR(dynamicRadius(paper, 0.1, 1.0, 0.0, l, 0.02), 0.1 + 1.0 * 0.03, 1e-15);
+  RadiusOptions fixed = o;
+  fixed.model = RadiusModel::Static;
+  EXPECT_EQ(radiusHorizon(fixed, 0.02), 0.0);
+  EXPECT_EQ(dynamicRadius(fixed, 0.1, 1.0, 0.0, l, 0.02), 0.1);
 }
 
 TEST(ReachableRadius, LimitsAreValidated) {

@@ -58,7 +58,7 @@ int tracker(const std::string& model) {
   auto skeleton = std::make_shared<const Skeleton>(io::loadSkeleton(model));
   ActorTracker t(skeleton, TrackerOptions{});
   for (const std::vector<double>& row : readRows(std::cin)) {
-    const FrameStatus s = t.push(row[0], std::span(row).subspan(1), Eigen::Isometry3d::Identity());
+    const Status s = t.push(row[0], std::span(row).subspan(1), Eigen::Isometry3d::Identity());
     std::printf("%s\n", std::string(toString(s)).c_str());
     for (std::size_t k = 0; k < t.capsules().size(); ++k) {
       const Capsule& c = t.capsules()[k];

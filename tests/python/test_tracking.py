@@ -42,15 +42,15 @@ def test_refused_frames_and_copies(gypsy18):
     t, q = frames(gypsy18, 3)
     tracker = hriprox.ActorTracker(gypsy18, period=0.01, estimator="finite_difference", radius="static")
     assert not tracker.warmed_up and np.isnan(tracker.time)
-    assert tracker.push(t[0], q[0]) == "accepted"
+    assert tracker.push(t[0], q[0]) == "ok"
     before = tracker.capsules["a"].copy()
     bad = q[1].copy()
     bad[0] = np.nan
-    assert tracker.push(t[1], bad) == "non-finite value in the frame"
-    assert tracker.push(t[0], q[1]) == "timestamp not later than the previous frame"
+    assert tracker.push(t[1], bad) == "non_finite"
+    assert tracker.push(t[0], q[1]) == "bad_timestamp"
     np.testing.assert_array_equal(tracker.capsules["a"], before)
     twin = copy.copy(tracker)
-    assert twin.push(t[1], q[1]) == "accepted"
+    assert twin.push(t[1], q[1]) == "ok"
     assert tracker.time == t[0] and twin.time == t[1]  # independent copies
     np.testing.assert_array_equal(tracker.radii, tracker.surface_radii)  # radius="static"
     assert tracker.poses.shape == (len(gypsy18.node_names), 4, 4)
@@ -65,5 +65,5 @@ def test_tracker_errors(gypsy18):
     with pytest.raises(hriprox.InputError) as e:
         hriprox.ActorTracker(gypsy18, period=-1.0)
     assert "period" in e.value.field
-    with pytest.raises(hriprox.InputError, match="static, paper or conservative"):
+    with pytest.raises(hriprox.InputError, match="static, paper, conservative or reachable"):
         hriprox.ActorTracker(gypsy18, radius="huge")

@@ -113,8 +113,8 @@ void runCoverage(const CoverageArgs& args) {
     throw InputError("", 0, "--reaction-time", "a finite time >= 0 s");
   if (!(std::isfinite(args.max_acceleration) && args.max_acceleration >= 0.0))
     throw InputError("", 0, "--max-acceleration", "a finite bound >= 0 m/s^2");
-  tracker.reaction_time = args.reaction_time;
-  tracker.max_acceleration = args.max_acceleration;
+  tracker.radius.reaction_time = args.reaction_time;
+  tracker.radius.max_acceleration = args.max_acceleration;
 
   CapturedMotion capture = readCapturedMotion(args.motion);
   Recording rec;
@@ -151,7 +151,7 @@ void runCoverage(const CoverageArgs& args) {
     const std::size_t every = sampleStep(period, rec.frame_time);
     for (const RadiusModel model : radii) {
       TrackerOptions o = tracker;
-      o.radius = model;
+      o.radius.model = model;
       o.bone_limits = bone_limits;
       const std::string label = modeName(model) + " @ " + std::to_string(static_cast<int>(std::lround(period * 1e3))) + " ms";
       const CoverageStats cov = [&] {  // the bar's line is cleared before the row is printed

@@ -39,8 +39,8 @@ std::shared_ptr<const scenario::Scenario> withHumanRadius(std::shared_ptr<const 
   const std::string file = limits.empty() ? sourceDir() + "/models/limits/human.yaml" : limits;
   for (scenario::ActorSpec& a : with->actors) {
     if (a.kind != scenario::ActorKind::Human) continue;
-    if (!radius.empty()) a.tracker.radius = model;
-    if (a.tracker.radius == RadiusModel::Reachable && (a.tracker.bone_limits.empty() || !limits.empty()))
+    if (!radius.empty()) a.tracker.radius.model = model;
+    if (a.tracker.radius.model == RadiusModel::Reachable && (a.tracker.bone_limits.empty() || !limits.empty()))
       a.tracker.bone_limits = io::limitsForBones(io::readMotionLimits(file), *a.skeleton);
   }
   return with;

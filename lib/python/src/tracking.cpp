@@ -44,13 +44,13 @@ TrackerOptions trackerOptions(double period, const std::string& estimator, doubl
   TrackerOptions o;
   if (!parseRateEstimator(estimator, o.estimator))
     throw InputError("", 0, "estimator", "finite_difference, adaptive_window or adaptive_window_best_fit, got '" + estimator + "'");
-  if (!parseRadiusModel(radius, o.radius))
-    throw InputError("", 0, "radius", "static, paper or conservative, got '" + radius + "'");
-  o.period = period;
+  if (!parseRadiusModel(radius, o.radius.model))
+    throw InputError("", 0, "radius", "static, paper, conservative or reachable, got '" + radius + "'");
+  o.radius.period = period;
   o.epsilon = epsilon;
   o.max_window = max_window;
-  o.reaction_time = reaction_time;
-  o.max_acceleration = max_acceleration;
+  o.radius.reaction_time = reaction_time;
+  o.radius.max_acceleration = max_acceleration;
   o.unwrap_angles = unwrap_angles;
   return o;
 }
@@ -88,8 +88,9 @@ tracker per thread (copy.copy / copy.deepcopy make independent copies).)")
           },
           py::arg("time"), py::arg("q"), py::arg("base") = py::none(),
           "One frame: time (s), q (dof,) in skeleton coordinate order (rad, m), base: the actor's "
-          "placement (4x4, default identity). Returns 'accepted' or why it was refused "
-          "(the C++ FrameStatus text, e.g. 'non-finite value in the frame'); a refused frame changes nothing.")
+          "placement (4x4, default identity). Returns 'ok' or why it was refused "
+          "(hriprox::Status as text: 'non_finite', 'wrong_size', 'bad_timestamp', 'out_of_limits', "
+          "'implausible'); a refused frame changes nothing.")
       .def("reset", &ActorTracker::reset, "forget the history; the next frame starts afresh")
       .def_property_readonly("warmed_up", &ActorTracker::warmedUp, "True once the estimators have two frames")
       .def_property_readonly("time", &ActorTracker::time, "time of the last accepted frame (s), NaN before the first")

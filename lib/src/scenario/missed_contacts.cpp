@@ -25,8 +25,8 @@ ReplayResult replayTruth(const Scenario& scenario, double truth_period, const Ba
   auto truth = std::make_shared<Scenario>(scenario);
   truth->period = truth_period;
   for (ActorSpec& a : truth->actors) {
-    a.tracker.period = truth_period;
-    a.tracker.radius = RadiusModel::Static;
+    a.tracker.radius.period = truth_period;
+    a.tracker.radius.model = RadiusModel::Static;
     a.noise_angular = a.noise_linear = 0.0;
   }
   return run(truth, backend);
@@ -54,12 +54,12 @@ MissedContacts missedContacts(const Scenario& scenario, const ReplayResult& real
   watched->period = options.monitor_period;
   for (std::size_t i = 0; i < watched->actors.size(); ++i) {
     ActorSpec& a = watched->actors[i];
-    a.tracker.period = options.monitor_period;
+    a.tracker.radius.period = options.monitor_period;
     if (a.kind != ActorKind::Human) continue;
-    a.tracker.radius = options.human_radius;
-    a.tracker.reaction_time = options.reaction_time;
-    a.tracker.max_acceleration = options.max_acceleration;
-    a.tracker.limits = options.human_limits;
+    a.tracker.radius.model = options.human_radius;
+    a.tracker.radius.reaction_time = options.reaction_time;
+    a.tracker.radius.max_acceleration = options.max_acceleration;
+    a.tracker.radius.limits = options.human_limits;
     a.tracker.bone_limits = i < options.human_bone_limits.size() ? options.human_bone_limits[i] : std::vector<MotionLimits>{};
   }
   if (std::abs(real.period - options.truth_period) > 1e-12 * options.truth_period ||
