@@ -1,5 +1,6 @@
 #include "hriprox/safety_monitor.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "hriprox/error.hpp"
@@ -7,6 +8,26 @@
 namespace hriprox {
 
 std::string_view toString(MonitorState state) { return state == MonitorState::Run ? "RUN" : "STOP"; }
+
+std::string_view toString(Zone zone) {
+  switch (zone) {
+    case Zone::Stop: return "stop";
+    case Zone::Slow: return "slow";
+    case Zone::Full: return "full";
+  }
+  return "stop";
+}
+
+bool parseZone(std::string_view text, Zone& zone) {
+  for (const Zone z : {Zone::Stop, Zone::Slow, Zone::Full})
+    if (text == toString(z)) {
+      zone = z;
+      return true;
+    }
+  return false;
+}
+
+std::string_view toString(RobotSpeed speed) { return speed == RobotSpeed::Directed ? "directed" : "magnitude"; }
 
 void validate(const MonitorOptions& o, double period, const std::string& source) {
   auto fail = [&](const char* field, const char* expected) { throw InputError(source, 0, field, expected); };
@@ -24,6 +45,13 @@ void validate(const MonitorOptions& o, double period, const std::string& source)
       throw InputError(source, 0, e.field(), e.expected());
     }
   }
+  if (o.scaling) {
+    if (!o.separation) fail("monitor.scaling", "monitor.separation as well (the scale solves S_p)");
+    if (!(std::isfinite(o.scaling->creep) && o.scaling->creep > 0.0 && o.scaling->creep <= 1.0))
+      fail("monitor.scaling.creep", "a fraction of the commanded speed in (0, 1]");
+    if (!(std::isfinite(o.scaling->margin) && o.scaling->margin >= 0.0))
+      fail("monitor.scaling.margin", "a finite distance >= 0 (m)");
+  }
 }
 
 SafetyMonitor::SafetyMonitor(MonitorOptions options, double period) : options_(std::move(options)) {
@@ -35,7 +63,8 @@ SafetyMonitor::SafetyMonitor(MonitorOptions options, double period) : options_(s
 
 // Before the first cycle the robot stands still.
 double SafetyMonitor::initialThreshold() const {
-  return options_.separation ? protectiveSeparation(*options_.separation, 0.0) : options_.threshold;
+  if (!options_.separation) return options_.threshold;
+  return protectiveSeparation(*options_.separation, 0.0) + (options_.scaling ? options_.scaling->creep * options_.scaling->margin : 0.0);
 }
 
 void SafetyMonitor::reset() {
@@ -44,10 +73,15 @@ void SafetyMonitor::reset() {
   stop_since_ = -std::numeric_limits<double>::infinity();
   last_time_ = -std::numeric_limits<double>::infinity();
   threshold_ = initialThreshold();
+  scale_ = 0.0;
+  zone_ = Zone::Stop;
+  speed_ = 0.0;
   distance_ = std::numeric_limits<double>::quiet_NaN();
   closest_ = -1;
+  binding_ = -1;
   events_.clear();
   started_ = false;
+  last_zone_ = Zone::Stop;
 }
 
 // Rule 4 for one actor.
@@ -63,6 +97,7 @@ Status SafetyMonitor::judge(const MonitorInput& in) {
   // The smallest distance over the humans; one human without a distance makes it NaN.
   distance_ = std::numeric_limits<double>::quiet_NaN();
   closest_ = -1;
+  binding_ = -1;
   if (!in.humans.empty()) {
     double d = std::numeric_limits<double>::infinity();
     int closest = -1;
@@ -86,15 +121,51 @@ Status SafetyMonitor::judge(const MonitorInput& in) {
   for (const HumanInput& h : in.humans)
     if (!h.data.warmed_up) return Status::WarmingUp;
   if (std::isnan(distance_)) return Status::NoDistance;  // 6
-  if (options_.separation) {                             // 7
-    if (!(std::isfinite(in.robot_speed) && in.robot_speed >= 0.0)) return Status::NonFinite;
-    threshold_ = protectiveSeparation(*options_.separation, in.robot_speed);
-  }
+  if (options_.separation) return separationRule(in);  // 7–10
+  next_scale_ = 1.0;
   if (!(distance_ >= threshold_)) return Status::TooClose;  // 8
   if (state_ == MonitorState::Stop) {
     if (!(distance_ >= threshold_ + options_.hysteresis)) return Status::TooClose;  // 9
     if (in.time - stop_since_ < options_.min_stop_time) return Status::Holding;     // 10
   }
+  return Status::Ok;
+}
+
+// Rules 7–10 with speed and separation, and the speed scale of a RUN (next_scale_).
+Status SafetyMonitor::separationRule(const MonitorInput& in) {
+  const SpeedSeparation& sep = *options_.separation;
+  const bool directed = options_.robot_speed == RobotSpeed::Directed;
+  if (directed) {  // 7
+    for (const HumanInput& h : in.humans)
+      if (!std::isfinite(h.robot_speed)) return Status::NonFinite;
+  } else if (!(std::isfinite(in.robot_speed) && in.robot_speed >= 0.0)) {
+    return Status::NonFinite;
+  }
+  const double creep = options_.scaling ? options_.scaling->creep : 1.0;
+  const double margin = options_.scaling ? options_.scaling->margin : 0.0;
+  const bool stopped = state_ == MonitorState::Stop;
+  bool too_close = false;
+  // The binding human: the smallest scale, then the least room above its threshold.
+  double room = std::numeric_limits<double>::infinity();
+  double scale = 2.0, scale_out = 1.0;  // s(d) and s(d − hysteresis), over the humans
+  for (std::size_t k = 0; k < in.humans.size(); ++k) {
+    const HumanInput& h = in.humans[k];
+    const double v = std::max(directed ? h.robot_speed : in.robot_speed, 0.0);
+    const double threshold = options_.scaling ? protectiveSeparation(sep, creep * v) + creep * margin
+                                              : protectiveSeparation(sep, v);
+    too_close = too_close || !(h.distance >= threshold) ||                      // 8
+                (stopped && !(h.distance >= threshold + options_.hysteresis));  // 9
+    const double s = options_.scaling ? hriprox::speedScale(sep, h.distance, v, margin) : 1.0;
+    if (s < scale || (s == scale && h.distance - threshold < room))
+      scale = s, room = h.distance - threshold, threshold_ = threshold, speed_ = v, binding_ = static_cast<int>(k);
+    if (options_.scaling)
+      scale_out = std::min(scale_out, hriprox::speedScale(sep, h.distance - options_.hysteresis, v, margin));
+  }
+  if (too_close) return Status::TooClose;
+  if (stopped && in.time - stop_since_ < options_.min_stop_time) return Status::Holding;  // 10
+  // Falls at once, rises only as the distance less the hysteresis allows; rule 8 holds it at
+  // creep or above (the clamp only absorbs the rounding of the closed form at the boundary).
+  next_scale_ = std::clamp(std::min(scale, std::max(scale_, scale_out)), creep, 1.0);
   return Status::Ok;
 }
 
@@ -104,12 +175,15 @@ MonitorState SafetyMonitor::update(const MonitorInput& input) {
   if (time_trusted && state_ == MonitorState::Stop && std::isnan(stop_since_)) stop_since_ = input.time;
   const Status reason = judge(input);
   if (time_trusted) last_time_ = input.time;
+  scale_ = reason == Status::Ok ? next_scale_ : 0.0;
+  zone_ = reason != Status::Ok ? Zone::Stop : scale_ < 1.0 ? Zone::Slow : Zone::Full;
   setState(input, reason == Status::Ok ? MonitorState::Run : MonitorState::Stop, reason, time_trusted);
   return state_;
 }
 
 void SafetyMonitor::setState(const MonitorInput& input, MonitorState state, Status reason, bool time_trusted) {
-  if (started_ && state == state_ && reason == reason_) return;
+  if (started_ && state == state_ && reason == reason_ && zone_ == last_zone_) return;
+  last_zone_ = zone_;
   if (state == MonitorState::Stop && state_ == MonitorState::Run)
     stop_since_ = time_trusted ? input.time : std::numeric_limits<double>::quiet_NaN();
   started_ = true;
@@ -119,6 +193,8 @@ void SafetyMonitor::setState(const MonitorInput& input, MonitorState state, Stat
   e.time = input.time;
   e.state = state;
   e.reason = reason;
+  e.zone = zone_;
+  e.speed_scale = scale_;
   e.distance = distance_;
   if (closest_ >= 0) {
     e.link_a = input.humans[static_cast<std::size_t>(closest_)].link_a;

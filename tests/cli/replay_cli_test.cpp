@@ -130,11 +130,12 @@ TEST_F(ReplayCli, WritesFramesEventsSummaryAndPlots) {
 }
 
 // --separation: the threshold column holds S_p, at least v_h (T_r + T_s) = 0.64 m with the
-// ISO defaults, and more whenever the robot moves.
+// ISO defaults, and more whenever the robot moves towards the human (approach.yaml: it
+// reaches out towards the operator).
 TEST_F(ReplayCli, SeparationMonitoringWritesItsThresholds) {
   const fs::path out = dir_ / "ssm";
   const CommandRun r =
-      runCli("replay '" + kScenarios + "/crossing.yaml' --separation --no-plots --out '" + out.string() + "'");
+      runCli("replay '" + kScenarios + "/approach.yaml' --separation --no-plots --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("speed and separation (ISO/TS 15066)"), std::string::npos) << r.output;
   std::istringstream lines(slurp(out / "frames.csv"));
@@ -155,9 +156,27 @@ TEST_F(ReplayCli, SeparationMonitoringWritesItsThresholds) {
     highest = std::max(highest, threshold);
     ++rows;
   }
-  EXPECT_EQ(rows, 241u);
+  EXPECT_EQ(rows, 321u);
   EXPECT_NEAR(lowest, 0.64, 1e-12);
   EXPECT_GT(highest, 0.7);
+}
+
+// --scaling: the robot slows before it stops; frames.csv says how fast (speed_scale) and in
+// which zone, events.json has the zone changes. A bad --robot-speed is a usage error.
+TEST_F(ReplayCli, SpeedScalingWritesScaleAndZone) {
+  const fs::path out = dir_ / "scaling";
+  const CommandRun r =
+      runCli("replay '" + kScenarios + "/approach.yaml' --scaling --no-plots --out '" + out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.output;
+  EXPECT_NE(r.output.find("speed scaling: creep 0.1, margin 0 m"), std::string::npos) << r.output;
+  const std::string frames = slurp(out / "frames.csv");
+  EXPECT_NE(frames.substr(0, frames.find('\n')).find(",speed_scale,zone,"), std::string::npos);
+  EXPECT_NE(frames.find(",slow,"), std::string::npos);
+  EXPECT_NE(slurp(out / "events.json").find("\"zone\": \"slow\""), std::string::npos);
+  EXPECT_EQ(runCli("replay '" + kScenarios + "/approach.yaml' --robot-speed fastest --no-plots --out '" +
+                   out.string() + "'")
+                .status,
+            2);
 }
 
 TEST_F(ReplayCli, BadScenarioExitsWith2AndSaysWhere) {

@@ -87,6 +87,7 @@ TEST(SpeedSeparation, HysteresisAppliesOnTopOfTheProtectiveDistance) {
 TEST(SpeedSeparation, UntrustedRobotSpeedStops) {
   MonitorOptions o;
   o.separation = SpeedSeparation{};
+  o.robot_speed = RobotSpeed::Magnitude;  // a fastest link's speed < 0 is untrusted
   SafetyMonitor m(o);
   at(m, 0.0, 3.0, 0.5);
   ASSERT_EQ(m.state(), MonitorState::Run);
@@ -96,6 +97,15 @@ TEST(SpeedSeparation, UntrustedRobotSpeedStops) {
     EXPECT_EQ(m.reason(), Status::NonFinite) << bad;
     EXPECT_EQ(at(m, t += 0.1, 3.0, 0.5), MonitorState::Run);
   }
+  // Directed toward the human, a speed < 0 moves away: it counts as 0 (S_p at rest), while a
+  // NaN or infinite one stops.
+  o.robot_speed = RobotSpeed::Directed;
+  SafetyMonitor directed(o);
+  EXPECT_EQ(at(directed, 0.0, 0.7, -1.0), MonitorState::Run);
+  EXPECT_DOUBLE_EQ(directed.threshold(), 0.64);
+  EXPECT_DOUBLE_EQ(directed.robotSpeed(), 0.0);
+  EXPECT_EQ(at(directed, 0.1, 0.7, std::numeric_limits<double>::quiet_NaN()), MonitorState::Stop);
+  EXPECT_EQ(directed.reason(), Status::NonFinite);
   // Without separation the speed is not used at all.
   SafetyMonitor fixed;
   EXPECT_EQ(at(fixed, 0.0, 3.0, std::numeric_limits<double>::quiet_NaN()), MonitorState::Run);

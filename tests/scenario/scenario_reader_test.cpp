@@ -188,12 +188,36 @@ TEST_F(ScenarioFiles, MonitorOptionsAreCheckedWithTheirLine) {
       {"hysteresis: .nan", "monitor.hysteresis"}, {"hysteresis: -0.1", "monitor.hysteresis"},
       {"min_stop_time: .inf", "monitor.min_stop_time"}, {"timeout: 0", "monitor.timeout"},
       {"timeout: .inf", "monitor.timeout"},       {"timeout: nan", "monitor.timeout"},
-      {"separation: {human_speed: .inf}", "monitor.separation.human_speed"}};
+      {"separation: {human_speed: .inf}", "monitor.separation.human_speed"},
+      {"separation: {deceleration: -1}", "monitor.separation.deceleration"},
+      {"robot_speed: fastest", "monitor.robot_speed"},
+      {"scaling: {creep: 0.2}", "monitor.scaling"}};  // scaling without separation
   for (const auto& [line, field] : bad) {
     const std::string msg = errorOf(write("bad.yaml", "monitor:\n  " + line + "\n" + scenario(robot, "")));
     EXPECT_NE(msg.find("bad.yaml:2"), std::string::npos) << line << ": " << msg;
     EXPECT_NE(msg.find(field), std::string::npos) << line << ": " << msg;
   }
+  // Speed scaling's own fields, on the line after the separation.
+  for (const auto& [line, field] :
+       std::vector<std::pair<std::string, std::string>>{{"scaling: {creep: 0}", "monitor.scaling.creep"},
+                                                        {"scaling: {creep: 1.5}", "monitor.scaling.creep"},
+                                                        {"scaling: {creep: .nan}", "monitor.scaling.creep"},
+                                                        {"scaling: {margin: -0.1}", "monitor.scaling.margin"},
+                                                        {"scaling: {margin: .inf}", "monitor.scaling.margin"},
+                                                        {"scaling: {slow: 1}", "monitor.scaling.slow"}}) {
+    const std::string msg =
+        errorOf(write("bad.yaml", "monitor:\n  separation: {}\n  " + line + "\n" + scenario(robot, "")));
+    EXPECT_NE(msg.find("bad.yaml:3"), std::string::npos) << line << ": " << msg;
+    EXPECT_NE(msg.find(field), std::string::npos) << line << ": " << msg;
+  }
+  const auto scaled = io::readScenario(write(
+      "scaled.yaml", "monitor:\n  separation: {deceleration: 2}\n  robot_speed: magnitude\n  scaling: {creep: 0.2, "
+                     "margin: 0.1}\n" + scenario(robot, "")));
+  ASSERT_TRUE(scaled->monitor.scaling.has_value());
+  EXPECT_EQ(scaled->monitor.scaling->creep, 0.2);
+  EXPECT_EQ(scaled->monitor.scaling->margin, 0.1);
+  EXPECT_EQ(scaled->monitor.separation->deceleration, 2.0);
+  EXPECT_EQ(scaled->monitor.robot_speed, RobotSpeed::Magnitude);
   // A scenario built in code is checked by the same rule (Scenario::validate, and the monitor).
   auto in_code = io::readScenario(write("ok.yaml", scenario(robot, "")));
   in_code->monitor.threshold = std::nan("");
@@ -202,6 +226,14 @@ TEST_F(ScenarioFiles, MonitorOptionsAreCheckedWithTheirLine) {
     ADD_FAILURE() << "a NaN threshold was accepted";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "monitor.threshold");
+  }
+  in_code = io::readScenario(write("ok.yaml", scenario(robot, "")));
+  in_code->monitor.scaling = SpeedScaling{};  // without separation
+  try {
+    in_code->validate();
+    ADD_FAILURE() << "scaling without separation was accepted";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.field(), "monitor.scaling");
   }
 }
 

@@ -33,7 +33,11 @@ TEST(SeparationReplay, ThresholdIsTheProtectiveDistanceOfTheRobotsSpeed) {
     ASSERT_EQ(fa.threshold, 0.5) << f;
     EXPECT_DOUBLE_EQ(fb.threshold, protectiveSeparation(*ssm->monitor.separation, fb.robot_speed)) << f;
     EXPECT_GE(fb.threshold, 0.64) << f;
-    EXPECT_EQ(fa.robot_speed, fb.robot_speed) << f;  // open loop: same motion, same speeds
+    // The pair that binds S_p (each robot link's closest pair counts, with its own directed
+    // speed) is never closer than the closest pair.
+    if (fb.binding_link >= 0) {
+      EXPECT_GE(fb.binding_distance, fb.distance) << f;
+    }
     fastest = std::max(fastest, fb.robot_speed);
     // Open loop, same distances: whenever the fixed threshold stops for the distance, so does S_p.
     if (fa.reason == Status::TooClose && fa.distance < 0.5) {

@@ -13,7 +13,7 @@ struct Cycle {
   // the cycle raised (MonitorInput::fault).
   Status status = Status::Ok;
   double data_age = 0.0;  // s, of the human's data (NaN: never delivered)
-  double robot_speed = 0.0;
+  double robot_speed = 0.0;  // m/s, commanded: the fastest link's and toward the human
 };
 
 inline MonitorState feed(SafetyMonitor& m, const Cycle& c) {
@@ -24,6 +24,7 @@ inline MonitorState feed(SafetyMonitor& m, const Cycle& c) {
   h.distance = c.distance;
   h.link_a = "robot/W2";
   h.link_b = "human/right_hand";
+  h.robot_speed = c.robot_speed;  // toward the human (RobotSpeed::Directed) as well as the fastest link
   MonitorInput in;
   in.time = c.time;
   if (c.status == Status::InternalError) {

@@ -24,6 +24,8 @@ struct ReplayArgs {
   std::string out = "out/replay";
   bool no_plots = false;
   bool separation = false;
+  bool scaling = false;
+  std::string robot_speed;
   std::string radius;
   std::string motion_limits;
 };
@@ -48,17 +50,32 @@ std::shared_ptr<const scenario::Scenario> withHumanRadius(std::shared_ptr<const 
 
 void runReplayCommand(const ReplayArgs& args) {
   std::shared_ptr<const scenario::Scenario> sc = io::readScenario(args.scenario);
-  if (args.separation && !sc->monitor.separation) {
+  if (((args.separation || args.scaling) && !sc->monitor.separation) || (args.scaling && !sc->monitor.scaling) ||
+      !args.robot_speed.empty()) {
     auto with = std::make_shared<scenario::Scenario>(*sc);
-    with->monitor.separation = SpeedSeparation{};
+    if (!with->monitor.separation) with->monitor.separation = SpeedSeparation{};
+    if (args.scaling && !with->monitor.scaling) with->monitor.scaling = SpeedScaling{};
+    if (args.robot_speed == "magnitude") with->monitor.robot_speed = RobotSpeed::Magnitude;
+    else if (args.robot_speed == "directed") with->monitor.robot_speed = RobotSpeed::Directed;
+    else if (!args.robot_speed.empty())
+      throw InputError("", 0, "--robot-speed", "directed or magnitude, got '" + args.robot_speed + "'");
     sc = with;
   }
   if (!args.radius.empty() || !args.motion_limits.empty()) sc = withHumanRadius(sc, args.radius, args.motion_limits);
   if (sc->monitor.separation) {
     const SpeedSeparation& p = *sc->monitor.separation;
-    std::printf("speed and separation (ISO/TS 15066): S_p = %g m/s x (%g + %g) s + v_r x (%g + %g/2) s + %g m + %g m\n",
-                p.human_speed, p.reaction_time, p.stopping_time, p.reaction_time, p.stopping_time, p.intrusion,
-                p.uncertainty);
+    if (p.deceleration > 0.0)
+      std::printf("speed and separation (ISO/TS 15066): S_p = %g m/s x (%g s + v_r/%g m/s^2) + v_r x %g s + "
+                  "v_r^2/(2 x %g m/s^2) + %g m + %g m",
+                  p.human_speed, p.reaction_time, p.deceleration, p.reaction_time, p.deceleration, p.intrusion,
+                  p.uncertainty);
+    else
+      std::printf("speed and separation (ISO/TS 15066): S_p = %g m/s x (%g + %g) s + v_r x (%g + %g/2) s + %g m + %g m",
+                  p.human_speed, p.reaction_time, p.stopping_time, p.reaction_time, p.stopping_time, p.intrusion,
+                  p.uncertainty);
+    std::printf(", v_r %s\n", std::string(toString(sc->monitor.robot_speed)).c_str());
+    if (sc->monitor.scaling)
+      std::printf("speed scaling: creep %g, margin %g m\n", sc->monitor.scaling->creep, sc->monitor.scaling->margin);
   }
   const ReplayRun run = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")");
   const scenario::ReplayResult& r = run.result;
@@ -101,6 +118,12 @@ const bool registered = registerCommand(
       sub.add_flag("--separation", args->separation,
                    "Stop at the ISO/TS 15066 protective separation distance for the robot's speed instead of the "
                    "fixed threshold (the scenario's monitor.separation, else v_h 1.6 m/s, T_r 0.1 s, T_s 0.3 s)");
+      sub.add_flag("--scaling", args->scaling,
+                   "Slow down before stopping: the speed scale of speed and separation (implies --separation; the "
+                   "scenario's monitor.scaling, else creep 0.1, margin 0 m)");
+      sub.add_option("--robot-speed", args->robot_speed,
+                     "v_r of S_p: directed (toward the human at the witness point, default) or magnitude (fastest "
+                     "link, conservative); implies --separation");
       sub.add_option("--radius", args->radius,
                      "Radius model of every human: static, eq1 (paper), conservative, reachable (overrides the scenario)");
       sub.add_option("--motion-limits", args->motion_limits,
@@ -108,12 +131,13 @@ const bool registered = registerCommand(
       sub.footer(
           "Writes into the output directory:\n"
           "  frames.csv    one row per frame: time, min_distance (m), link_a, link_b, state (RUN/STOP),\n"
-          "                reason, threshold (m), robot_speed (m/s, fastest link), point_a_x..z and\n"
-          "                point_b_x..z (witness points of min_distance, robot and human side, m), pair_tests,\n"
+          "                reason, threshold (m), robot_speed (m/s, commanded), point_a_x..z and\n"
+          "                point_b_x..z (witness points of min_distance, robot and human side, m),\n"
+          "                speed_scale (0..1), zone (stop, slow, full), pair_tests,\n"
           "                frame_us, query_us, frame_cpu_us (wall, backend and\n"
           "                CPU time, us), input:<actor> (ok or why the frame was refused), the\n"
           "                dynamic radius of every link (<actor>/<link>, m), traced rates\n"
-          "  events.json   every change of the monitor's state or reason\n"
+          "  events.json   every change of the monitor's state, reason or zone\n"
           "  summary.json  frames, stop intervals, minimum distance, pair tests, per-frame time\n"
           "  capsules.csv  one row per frame and link: frame, time, link, ax..bz (end points, m), radius\n"
           "                (dynamic, m), surface_radius (m): the capsules the backend held\n"

@@ -10,6 +10,16 @@
 // position uncertainties of person and robot. Distances in m, speeds in m/s, times in s.
 // The distances hriprox measures are between the dynamic volumes, which already hold the
 // motion of one sampling period; S_p adds the motion during reaction and braking.
+//
+// With a braking deceleration a_s > 0 instead of a fixed T_s, the stopping time grows with the
+// speed, T_s = v_r / a_s, so S_h = v_h·(T_r + v_r/a_s) and S_s = v_r²/(2·a_s): S_p is quadratic
+// in v_r (the form of CNR's ssm_safety, whose speed limit is the root below).
+//
+// Speed scaling: the largest fraction s ∈ [0, 1] of the commanded speed v_r for which
+//   S_p(s·v_r) + s·margin <= d,
+// in closed form (speedScale). With margin 0 it is exactly the largest s with S_p(s·v_r) <= d;
+// a margin > 0 asks for that much more room at full speed, and proportionally less as the
+// robot slows (so the slowdown starts at S_p(v_r) + margin and the scale stays continuous).
 #pragma once
 
 namespace hriprox {
@@ -20,6 +30,8 @@ struct SpeedSeparation {
   double stopping_time = 0.3;   // T_s, s: the robot's braking time from full speed
   double intrusion = 0.0;       // C, m: reach past the sensed volumes (0: capsules cover the body)
   double uncertainty = 0.0;     // Z_d + Z_r, m
+  // a_s, m/s²: > 0 replaces stopping_time by v_r / a_s (above); 0: the fixed stopping_time.
+  double deceleration = 0.0;
 };
 
 // Throws InputError naming the field (prefixed by `field_prefix`) for a negative or
@@ -28,9 +40,21 @@ void validate(const SpeedSeparation& s, const char* field_prefix = "separation")
 
 // S_p for a robot moving at `robot_speed` (m/s, >= 0).
 inline double protectiveSeparation(const SpeedSeparation& s, double robot_speed) {
+  if (s.deceleration > 0.0) {
+    const double stop = robot_speed / s.deceleration;  // T_s = v_r / a_s
+    return s.human_speed * (s.reaction_time + stop) + robot_speed * s.reaction_time + 0.5 * robot_speed * stop +
+           s.intrusion + s.uncertainty;
+  }
   const double t = s.reaction_time + s.stopping_time;
   return s.human_speed * t + robot_speed * s.reaction_time + 0.5 * robot_speed * s.stopping_time + s.intrusion +
          s.uncertainty;
 }
+
+// The largest s ∈ [0, 1] with S_p(s·robot_speed) + s·margin <= distance (above), in closed
+// form: S_p(s·v) + s·m − d = α·s² + β·s + γ with α = v²/(2·a_s) (0 for a fixed T_s),
+// β = (T_r + T_s/2 or T_r + v_h/a_s)·v + m, γ = S_p(0) − d; its root s = −2γ / (β + √(β² − 4αγ))
+// (the form without cancellation: −γ >= 0 and β >= 0 where it is used). 0 when even a robot
+// at rest is too close (γ > 0), and for a NaN distance or speed; a speed < 0 counts as 0.
+double speedScale(const SpeedSeparation& s, double distance, double robot_speed, double margin = 0.0);
 
 }  // namespace hriprox

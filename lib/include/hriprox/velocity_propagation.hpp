@@ -55,6 +55,14 @@ void propagateVelocities(const Skeleton& skeleton, std::span<const double> q,
                          std::span<const Eigen::Isometry3d> poses,
                          std::span<NodeVelocity> velocities);
 
+// The velocity (world, m/s) of the point `point` (world) fixed to the body of a node with pose
+// `node_pose` and velocity `v`: v.linear + ω × (point − origin). On a bone's capsule surface
+// this is the rigid link's own velocity there (a surface witness point of a robot link, say).
+inline Eigen::Vector3d pointVelocity(const Eigen::Isometry3d& node_pose, const NodeVelocity& v,
+                                     const Eigen::Vector3d& point) {
+  return v.linear + v.angular.cross(point - node_pose.translation());
+}
+
 // Bone end velocities (eq. 12): v_end = v_node + ω_node × (R_node · end).
 void boneVelocities(const Skeleton& skeleton, std::span<const Eigen::Isometry3d> poses,
                     std::span<const NodeVelocity> node_velocities,

@@ -505,7 +505,7 @@ std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const
   // hriprox::validate(MonitorOptions) checks it.
   if (top.has("monitor")) {
     Fields m = fieldsOf(cx, top.raw("monitor"), "monitor");
-    m.allowOnly({"threshold", "hysteresis", "min_stop_time", "timeout", "separation"});
+    m.allowOnly({"threshold", "hysteresis", "min_stop_time", "timeout", "separation", "robot_speed", "scaling"});
     auto finite = [&](std::string_view key, double fallback, bool zero_ok, const char* expected) {
       const double v = m.number(key, fallback);
       if (!(std::isfinite(v) && (v > 0.0 || (zero_ok && v == 0.0)))) m.fail(m.keyPath(key), m.lineOfKey(key), expected);
@@ -518,14 +518,34 @@ std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const
     if (m.has("separation")) {
       // Speed and separation monitoring (ISO/TS 15066): the threshold becomes S_p.
       Fields sep = fieldsOf(cx, m.raw("separation"), m.keyPath("separation"));
-      sep.allowOnly({"human_speed", "reaction_time", "stopping_time", "intrusion", "uncertainty"});
+      sep.allowOnly({"human_speed", "reaction_time", "stopping_time", "intrusion", "uncertainty", "deceleration"});
       SpeedSeparation ssm;
       ssm.human_speed = finiteNonNegative(sep, "human_speed", ssm.human_speed);
       ssm.reaction_time = finiteNonNegative(sep, "reaction_time", ssm.reaction_time);
       ssm.stopping_time = finiteNonNegative(sep, "stopping_time", ssm.stopping_time);
       ssm.intrusion = finiteNonNegative(sep, "intrusion", ssm.intrusion);
       ssm.uncertainty = finiteNonNegative(sep, "uncertainty", ssm.uncertainty);
+      ssm.deceleration = finiteNonNegative(sep, "deceleration", ssm.deceleration);
       sc->monitor.separation = ssm;
+    }
+    if (m.has("robot_speed")) {
+      const std::string v = m.string("robot_speed");
+      if (v == "directed") sc->monitor.robot_speed = RobotSpeed::Directed;
+      else if (v == "magnitude") sc->monitor.robot_speed = RobotSpeed::Magnitude;
+      else m.fail(m.keyPath("robot_speed"), m.lineOfKey("robot_speed"), "'directed' or 'magnitude', got '" + v + "'");
+    }
+    if (m.has("scaling")) {
+      // Speed scaling: slow down before stopping (safety_monitor.hpp); it solves S_p.
+      if (!m.has("separation"))
+        m.fail(m.keyPath("scaling"), m.lineOfKey("scaling"), "monitor.separation as well (the scale solves S_p)");
+      Fields sca = fieldsOf(cx, m.raw("scaling"), m.keyPath("scaling"));
+      sca.allowOnly({"creep", "margin"});
+      SpeedScaling scaling;
+      scaling.creep = sca.number("creep", scaling.creep);
+      if (!(std::isfinite(scaling.creep) && scaling.creep > 0.0 && scaling.creep <= 1.0))
+        sca.fail(sca.keyPath("creep"), sca.lineOfKey("creep"), "a fraction of the commanded speed in (0, 1]");
+      scaling.margin = finiteNonNegative(sca, "margin", scaling.margin);
+      sc->monitor.scaling = scaling;
     }
   }
 

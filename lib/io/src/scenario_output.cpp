@@ -20,7 +20,7 @@ using scenario::ReplayResult;
 // The columns of one monitor (writeFramesCsv writes them in this order).
 constexpr const char* kMonitorColumns[] = {"min_distance", "link_a", "link_b", "state",     "reason",
                                            "threshold",    "robot_speed", "point_a_x", "point_a_y", "point_a_z",
-                                           "point_b_x",    "point_b_y",   "point_b_z"};
+                                           "point_b_x",    "point_b_y",   "point_b_z", "speed_scale", "zone"};
 
 std::vector<std::string> framesHeader(const ReplayResult& r) {
   std::vector<std::string> h{"time"};
@@ -85,6 +85,9 @@ void writeFramesCsv(const ReplayResult& r, std::ostream& out) {
           out << ',';
           number(out, (*p)[i]);
         }
+      out << ',';
+      number(out, mr.speed_scale);
+      out << ',' << toString(mr.zone);
     }
     if (nm == 0) out << std::string(std::size(kMonitorColumns), ',');
     out << ',' << fr.pair_tests << ',';
@@ -119,6 +122,8 @@ void writeEventsJson(const ReplayResult& r, std::ostream& out) {
                        {"time", e.time},
                        {"state", std::string(toString(e.state))},
                        {"reason", std::string(toString(e.reason))},
+                       {"zone", std::string(toString(e.zone))},
+                       {"speed_scale", e.speed_scale},
                        {"distance", jnumber(e.distance)},
                        {"link_a", e.link_a},
                        {"link_b", e.link_b}};

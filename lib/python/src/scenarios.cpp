@@ -57,6 +57,8 @@ py::dict framesColumns(const ReplayResult& r) {
       const std::string axis(1, "xyz"[k]);
       c[py::str(p + "point_b_" + axis)] = column(n, [&](std::size_t f) { return r.monitor(f, m).point_b[k]; });
     }
+    c[py::str(p + "speed_scale")] = column(n, [&](std::size_t f) { return r.monitor(f, m).speed_scale; });
+    c[py::str(p + "zone")] = strings(n, [&](std::size_t f) { return std::string(toString(r.monitor(f, m).zone)); });
   }
   c["pair_tests"] = column(n, [&](std::size_t f) { return static_cast<double>(r.frames[f].pair_tests); });
   c["frame_us"] = column(n, [&](std::size_t f) { return r.frames[f].frame_seconds * 1e6; });

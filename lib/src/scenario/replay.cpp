@@ -44,13 +44,40 @@ struct ReplayEngine::Impl {
     double motion_time = 0.0;
     std::mt19937_64 rng;
     Status status = Status::Ok;  // what became of this frame's measurement
-    bool paused = false;
+    double rate = 1.0;  // of the motion clock: the monitor's speed scale, closed loop
     std::vector<double> fdm;  // finite-difference rate per coordinate (eq. 2)
+    Eigen::Isometry3d accepted_base = Eigen::Isometry3d::Identity();  // of the last accepted frame
+    // Commanded (full-override) motion, for a monitored robot: coordinate rates, node and
+    // bone velocities (world) and the fastest bone's speed.
+    std::vector<double> q_behind, q_ahead, command_rates;
+    std::vector<NodeVelocity> command_nodes;
+    std::vector<BoneVelocity> command_bones;
+    double command_speed = 0.0;
   };
+  // The monitor's entries of one check: one per human (its closest pair), then, with
+  // directed speed and separation, one per robot link and human (replay.hpp, step 2).
   struct CheckState {
-    std::vector<HumanInput> humans;  // one per human of the check, refilled every frame
+    std::vector<HumanInput> humans;
     std::vector<std::int32_t> link_a, link_b;  // their closest links (indices into link_names)
     std::vector<Eigen::Vector3d> point_a, point_b;  // and the witness points (world, m)
+    std::vector<Eigen::Vector3d> normal;            // unit, robot → human
+    std::vector<char> normal_defined;
+    void reserve(std::size_t n) {
+      humans.reserve(n), link_a.reserve(n), link_b.reserve(n), point_a.reserve(n), point_b.reserve(n);
+      normal.reserve(n), normal_defined.reserve(n);
+    }
+    void resize(std::size_t n) {
+      humans.resize(n), link_a.resize(n), link_b.resize(n), point_a.resize(n), point_b.resize(n);
+      normal.resize(n), normal_defined.resize(n);
+    }
+    void clearEntry(std::size_t e, const ActorInput& data) {
+      humans[e] = HumanInput{};
+      humans[e].data = data;
+      link_a[e] = link_b[e] = -1;
+      point_a[e] = point_b[e] = Eigen::Vector3d::Constant(kNaN);
+      normal[e] = Eigen::Vector3d::UnitX();
+      normal_defined[e] = 0;
+    }
   };
   struct TraceRef {
     std::size_t actor;
@@ -77,6 +104,7 @@ struct ReplayEngine::Impl {
   void measure(std::size_t i, double t);
   void ageCapsules(ActorState& st, double t);
   void queryCheck(std::size_t k);
+  void commandVelocities(std::size_t actor);
   void noteError(const char* what) {
     if (error.empty()) error = (what && *what) ? what : "unknown exception";
   }
@@ -125,12 +153,16 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
     m.monitors.emplace_back(sc.monitor, sc.period);
     r.monitor_names.push_back(sc.actors[c.robot].name);
     Impl::CheckState cs;
-    cs.humans.resize(c.humans.size());
-    cs.link_a.assign(c.humans.size(), -1);
-    cs.link_b.assign(c.humans.size(), -1);
-    cs.point_a.assign(c.humans.size(), Eigen::Vector3d::Constant(kNaN));
-    cs.point_b.assign(c.humans.size(), Eigen::Vector3d::Constant(kNaN));
+    cs.reserve(c.humans.size() * (1 + sc.actors[c.robot].skeleton->bones().size()));
+    cs.resize(c.humans.size());
     m.checks.push_back(std::move(cs));
+    Impl::ActorState& robot = m.actors[c.robot];
+    const Skeleton& sk = *sc.actors[c.robot].skeleton;
+    robot.q_behind.assign(sk.coordinateCount(), 0.0);
+    robot.q_ahead.assign(sk.coordinateCount(), 0.0);
+    robot.command_rates.assign(sk.coordinateCount(), 0.0);
+    robot.command_nodes.assign(sk.nodes().size(), NodeVelocity{});
+    robot.command_bones.assign(sk.bones().size(), BoneVelocity{});
   }
   r.events.resize(m.monitors.size());
 
@@ -206,6 +238,7 @@ void ReplayEngine::Impl::measure(std::size_t i, double t) {
   }
   std::copy(mf.q.begin(), mf.q.end(), st.prev_q.begin());
   st.prev_time = mf.time;
+  st.accepted_base = mf.base;
   // A frame dated before the replay's clock is as old as that difference.
   st.tracker.setDataAge(t - mf.time);
   const auto b0 = Clock::now();
@@ -225,37 +258,86 @@ void ReplayEngine::Impl::ageCapsules(ActorState& st, double t) {
   in_backend += Clock::now() - b0;
 }
 
+// The robot's commanded velocities (replay.hpp, step 2): the trajectory's rate at the motion
+// clock, at full override, on the last accepted pose. None before an accepted frame.
+void ReplayEngine::Impl::commandVelocities(std::size_t a) {
+  ActorState& st = actors[a];
+  const ActorSpec& spec = scenario->actors[a];
+  std::fill(st.command_rates.begin(), st.command_rates.end(), 0.0);
+  if (spec.motion) {
+    constexpr double h = 1e-3;  // s: well inside a trajectory segment, far above rounding
+    const double behind = std::max(0.0, st.motion_time - h), ahead = st.motion_time + h;
+    spec.motion->sample(behind, st.q_behind);
+    spec.motion->sample(ahead, st.q_ahead);
+    for (std::size_t c = 0; c < st.command_rates.size(); ++c)
+      st.command_rates[c] = (st.q_ahead[c] - st.q_behind[c]) / (ahead - behind);
+  }
+  st.command_speed = 0.0;
+  if (std::isnan(st.tracker.time())) {
+    std::fill(st.command_nodes.begin(), st.command_nodes.end(), NodeVelocity{});
+    return;
+  }
+  propagateVelocities(*spec.skeleton, st.tracker.coordinates(), st.command_rates, st.accepted_base,
+                      st.tracker.baseVelocity(), st.tracker.poses(), st.command_nodes);
+  boneVelocities(*spec.skeleton, st.tracker.poses(), st.command_nodes, st.command_bones);
+  for (const BoneVelocity& b : st.command_bones) st.command_speed = std::max(st.command_speed, b.speed);
+}
+
 // The distance of check k's robot to each of its humans, each on its own: a human whose
-// query finds nothing (or throws) keeps a NaN distance, which the monitor never masks.
+// query finds nothing (or throws) keeps a NaN distance, which the monitor never masks. With
+// directed speed and separation, every robot link's closest pair to each human is an entry of
+// its own after those (the monitor's humans: a fast link a little further away may bind
+// before the closest one). Then the robot's commanded speed toward each entry's human.
 void ReplayEngine::Impl::queryCheck(std::size_t k) {
   const Check& check = scenario->checks[k];
   CheckState& cs = checks[k];
   const ActorState& robot = actors[check.robot];
-  const DistanceRequest request;
-  for (std::size_t j = 0; j < check.humans.size(); ++j) {
-    const std::size_t h = check.humans[j];
-    HumanInput& in = cs.humans[j];
-    in.data = actorInput(h);
-    in.distance = kNaN;
-    in.link_a = in.link_b = {};
-    cs.link_a[j] = cs.link_b[j] = -1;
-    cs.point_a[j] = cs.point_b[j] = Eigen::Vector3d::Constant(kNaN);
-  }
-  for (std::size_t j = 0; j < check.humans.size(); ++j) {
+  const bool per_link = scenario->monitor.separation && scenario->monitor.robot_speed == RobotSpeed::Directed;
+  DistanceRequest request;
+  if (per_link) request.type = QueryType::PerLink;
+  const std::size_t humans = check.humans.size();
+  // Capacity for humans × (1 + links) entries was reserved up front: no allocation here.
+  cs.resize(humans);
+  for (std::size_t j = 0; j < humans; ++j) cs.clearEntry(j, actorInput(check.humans[j]));
+  const auto fill = [&](std::size_t e, std::size_t h, const PairDistance& p) {
+    HumanInput& in = cs.humans[e];
+    in.distance = p.distance;
+    cs.link_a[e] = static_cast<std::int32_t>(result.actor_first_link[check.robot] + p.a.link);
+    cs.link_b[e] = static_cast<std::int32_t>(result.actor_first_link[h] + p.b.link);
+    cs.point_a[e] = p.point_a;
+    cs.point_b[e] = p.point_b;
+    cs.normal[e] = p.normal;
+    cs.normal_defined[e] = p.normal_defined;
+    in.link_a = result.link_names[static_cast<std::size_t>(cs.link_a[e])];
+    in.link_b = result.link_names[static_cast<std::size_t>(cs.link_b[e])];
+  };
+  for (std::size_t j = 0; j < humans; ++j) {
     const std::size_t h = check.humans[j];
     const auto b0 = Clock::now();
     backend->distance(robot.id, actors[h].id, request, query);
     in_backend += Clock::now() - b0;
     pair_tests += query.pair_tests;
     if (!query.found) continue;
-    HumanInput& in = cs.humans[j];
-    in.distance = query.minimum.distance;
-    cs.link_a[j] = static_cast<std::int32_t>(result.actor_first_link[check.robot] + query.minimum.a.link);
-    cs.link_b[j] = static_cast<std::int32_t>(result.actor_first_link[h] + query.minimum.b.link);
-    cs.point_a[j] = query.minimum.point_a;
-    cs.point_b[j] = query.minimum.point_b;
-    in.link_a = result.link_names[static_cast<std::size_t>(cs.link_a[j])];
-    in.link_b = result.link_names[static_cast<std::size_t>(cs.link_b[j])];
+    fill(j, h, query.minimum);
+    if (!per_link) continue;
+    for (const PairDistance& p : query.pairs) {
+      const std::size_t e = cs.humans.size();
+      cs.resize(e + 1);
+      cs.clearEntry(e, actorInput(h));
+      fill(e, h, p);
+    }
+  }
+  commandVelocities(check.robot);
+  const Skeleton& sk = *scenario->actors[check.robot].skeleton;
+  const std::size_t first = result.actor_first_link[check.robot];
+  for (std::size_t e = 0; e < cs.humans.size(); ++e) {
+    if (cs.link_a[e] < 0 || std::isnan(robot.tracker.time())) continue;
+    // The velocity of the robot's material point at the witness (velocity_propagation.hpp).
+    const Bone& bone = sk.bones()[static_cast<std::size_t>(cs.link_a[e]) - first];
+    const auto node = static_cast<std::size_t>(bone.node);
+    const Eigen::Vector3d v = pointVelocity(robot.tracker.poses()[node], robot.command_nodes[node], cs.point_a[e]);
+    // Where the cores meet no direction is defined: the whole speed counts (conservative).
+    cs.humans[e].robot_speed = cs.normal_defined[e] ? v.dot(cs.normal[e]) : v.norm();
   }
 }
 
@@ -306,14 +388,29 @@ void ReplayEngine::step() {
     in.message = m.error;
     in.robot = m.actorInput(check.robot);
     in.humans = cs.humans;
-    in.robot_speed = robot.tracker.maxLinkSpeed();
+    in.robot_speed = robot.command_speed;
     SafetyMonitor& mon = m.monitors[k];
     MonitorRecord rec;
     rec.state = mon.update(in);
     rec.reason = mon.reason();
     rec.threshold = mon.threshold();
     rec.distance = mon.distance();
-    rec.robot_speed = in.robot_speed;
+    // Without separation, v_r is recorded all the same (toward the closest human, or the
+    // fastest link's), so a fixed threshold can be held against S_p afterwards.
+    const int closest = mon.closestHuman();
+    rec.robot_speed = sc.monitor.separation ? mon.robotSpeed()
+                      : sc.monitor.robot_speed == RobotSpeed::Directed && closest >= 0
+                          ? std::max(cs.humans[static_cast<std::size_t>(closest)].robot_speed, 0.0)
+                          : in.robot_speed;
+    rec.speed_scale = mon.speedScale();
+    rec.zone = mon.zone();
+    if (const int b = mon.bindingHuman(); b >= 0) {
+      const auto e = static_cast<std::size_t>(b);
+      rec.binding_distance = cs.humans[e].distance;
+      rec.binding_link = cs.link_a[e];
+      rec.binding_point = cs.point_a[e];
+      rec.binding_normal = cs.normal[e];
+    }
     if (mon.closestHuman() >= 0) {
       rec.link_a = cs.link_a[static_cast<std::size_t>(mon.closestHuman())];
       rec.link_b = cs.link_b[static_cast<std::size_t>(mon.closestHuman())];
@@ -324,17 +421,17 @@ void ReplayEngine::step() {
     for (const MonitorEvent& e : mon.events()) r.events[k].push_back(e);
     mon.clearEvents();
     r.monitors.push_back(rec);
-    m.actors[check.robot].paused =
-        m.options.closed_loop && check.pause_when_stopped && rec.state == MonitorState::Stop;
+    m.actors[check.robot].rate = m.options.closed_loop && check.pause_when_stopped ? rec.speed_scale : 1.0;
   }
 
-  // 4. Records, then advance the motion clocks (a stopped robot holds where it is).
+  // 4. Records, then advance the motion clocks at the speed scale (a stopped robot holds
+  // where it is, a slowed one moves along its path more slowly).
   for (std::size_t i = 0; i < m.actors.size(); ++i) {
     Impl::ActorState& st = m.actors[i];
     r.inputs.push_back(st.status);
     if (m.options.record_radii)
       for (const Capsule& c : st.tracker.capsules()) r.radii.push_back(c.radius);
-    if (!st.paused) st.motion_time += sc.period;
+    st.motion_time += sc.period * st.rate;
   }
   for (std::size_t k = 0; k < m.trace_refs.size(); ++k) {
     const Impl::ActorState& st = m.actors[m.trace_refs[k].actor];

@@ -1,6 +1,7 @@
 // The replay engine: runs a scenario frame by frame through one ActorTracker per actor, a
-// proximity backend and one SafetyMonitor per monitored robot, closing the loop (a stopped
-// robot's trajectory pauses), and records every frame.
+// proximity backend and one SafetyMonitor per monitored robot, closing the loop (a robot's
+// trajectory time advances at its monitor's speed scale: it pauses while stopped and really is
+// slower while slowed), and records every frame.
 //
 // Each frame at time t = frame · period:
 //  1. every actor's measured frame enters at the tracker's boundary (ActorTracker::push: size,
@@ -8,8 +9,14 @@
 //     dated after t is bad_timestamp. A frame that brings no accepted data (dropped or
 //     refused) ages the actor's capsules: radii for the horizon Δt + (t − newest accepted
 //     frame), dynamic_radius.hpp "Data age", until the monitor's timeout stops the robot;
-//  2. each check queries its robot against each of its humans separately;
-//  3. each monitor applies the rule of safety_monitor.hpp to the robot's and the humans' data.
+//  2. each check queries its robot against each of its humans separately, and takes the
+//     robot's commanded (full-override) velocities: its trajectory's rate at its motion clock
+//     (central difference over ±1 ms) propagated on its last accepted pose; v_r toward each
+//     human is that velocity at the robot's witness point on the witness normal (robot →
+//     human), the fastest link's its magnitude (RobotSpeed);
+//  3. each monitor applies the rule of safety_monitor.hpp to the robot's and the humans' data;
+//  4. closed loop, each robot's motion clock advances by period × speed scale (a root path,
+//     which follows the scenario clock, is not slowed).
 // An exception in any of these (a backend, a motion source, the inject hook) is caught: every
 // monitor of that frame STOPs with internal_error (its text in the event), the frame has its
 // records, and the replay goes on with the next frame. Used by `hriprox replay`, `hriprox
@@ -66,7 +73,19 @@ struct MonitorRecord {
   MonitorState state = MonitorState::Stop;
   Status reason = Status::WarmingUp;
   double threshold = 0.0;     // m, the monitor's threshold in this frame (fixed or S_p)
-  double robot_speed = 0.0;   // m/s, the robot's fastest link (what S_p is computed from)
+  // m/s, commanded (full override): v_r as MonitorOptions::robot_speed says (directed toward
+  // the human, >= 0, or the fastest link's) for the human that binds the monitor (with
+  // separation: safety_monitor.hpp), else the closest; the fastest link's when there is none.
+  // With separation, threshold and robot_speed are that human's; distance is the smallest.
+  double robot_speed = 0.0;
+  double speed_scale = 0.0;   // the fraction of the commanded speed the robot may move at (0: STOP)
+  Zone zone = Zone::Stop;
+  // With separation, the pair that binds: its distance (m), robot link (index into link_names),
+  // robot-side witness point and unit normal (robot → human, world); -1 / NaN when none.
+  double binding_distance = std::numeric_limits<double>::quiet_NaN();
+  std::int32_t binding_link = -1;
+  Eigen::Vector3d binding_point = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
+  Eigen::Vector3d binding_normal = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
 };
 
 struct FrameRecord {
