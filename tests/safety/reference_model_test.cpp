@@ -2,12 +2,15 @@
 // replay engine on 10⁵ random fault sequences: NaN and infinite values and times, drops,
 // duplicated, reordered and future times, wrong sizes, joints outside their limits, jumps,
 // overflowing poses, a backend whose update or query throws, one that finds nothing or answers
-// NaN, one to three humans per check, random monitor options and invalid ones. The engine and
-// the model must agree on RUN/STOP and the reason in every frame.
+// NaN, one to three humans per check, random monitor options and invalid ones, with the fixed
+// threshold, with speed and separation, and with speed scaling. The engine and the model must
+// agree on RUN/STOP, the reason and the speed scale in every frame.
 //
 // Kept cheap: every actor is one prismatic joint with one bone (finite-difference rates, so the
 // model can compute a link's speed exactly: |Δq| / Δt), the distances come from the script,
-// and each sequence is 8 frames of a fresh engine.
+// and each sequence is 8 frames of a fresh engine. The robot has no trajectory, so its commanded
+// speed is 0 and S_p is the person's own term (the scale's closed form in v_r is
+// speed_scaling_test's).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -60,6 +63,7 @@ struct ModelActor {
 struct Outcome {
   MonitorState state;
   Status reason;
+  double scale = 0.0;
 };
 
 bool untrusted(Status s) {
@@ -76,6 +80,7 @@ std::vector<Outcome> model(const Script& sc) {
   const double timeout = sc.options.timeout ? *sc.options.timeout : 1.5 * kDt;
   bool stopped = true;
   double stop_start = -kInf;
+  double last_scale = 0.0;
   std::vector<Outcome> out;
   for (std::size_t f = 0; f < kFrames; ++f) {
     const double t = static_cast<double>(f) * kDt;
@@ -163,16 +168,40 @@ std::vector<Outcome> model(const Script& sc) {
       if (std::isnan(v)) fail(Status::NoDistance);
       nearest = std::min(nearest, v);
     }
-    if (reason == Status::Ok) {
+    double scale = 1.0;
+    if (reason == Status::Ok && !sc.options.separation) {
       const double threshold = sc.options.threshold;
       if (nearest < threshold) fail(Status::TooClose);
       else if (stopped && nearest < threshold + sc.options.hysteresis) fail(Status::TooClose);
       else if (stopped && t - stop_start < sc.options.min_stop_time) fail(Status::Holding);
+    } else if (reason == Status::Ok) {
+      // The robot stands still (v_r = 0): S_p is what the person covers while the robot reacts
+      // and brakes, plus C and Z; with a deceleration the braking takes no time from rest.
+      const SpeedSeparation& p = *sc.options.separation;
+      const double at_rest = p.human_speed * (p.reaction_time + (p.deceleration > 0.0 ? 0.0 : p.stopping_time)) +
+                             p.intrusion + p.uncertainty;
+      const double creep = sc.options.scaling ? sc.options.scaling->creep : 1.0;
+      const double margin = sc.options.scaling ? sc.options.scaling->margin : 0.0;
+      const double h = sc.options.hysteresis;
+      // s(d): S_p(0) + s·margin <= d.
+      const auto s_of = [&](double dist) {
+        if (dist < at_rest) return 0.0;
+        return margin > 0.0 ? std::min(1.0, (dist - at_rest) / margin) : 1.0;
+      };
+      double now = 1.0, out_of = 1.0;
+      for (const double v : d) {
+        if (v < at_rest + creep * margin || (stopped && v < at_rest + creep * margin + h)) fail(Status::TooClose);
+        now = std::min(now, s_of(v));
+        out_of = std::min(out_of, s_of(v - h));
+      }
+      if (reason == Status::Ok && stopped && t - stop_start < sc.options.min_stop_time) fail(Status::Holding);
+      if (sc.options.scaling) scale = std::max(creep, std::min(now, std::max(last_scale, out_of)));
     }
     const bool stop = reason != Status::Ok;
     if (stop && !stopped) stop_start = t;
     stopped = stop;
-    out.push_back({stop ? MonitorState::Stop : MonitorState::Run, reason});
+    last_scale = stop ? 0.0 : scale;
+    out.push_back({stop ? MonitorState::Stop : MonitorState::Run, reason, last_scale});
   }
   return out;
 }
@@ -234,7 +263,7 @@ EngineRun engine(const Script& script) {
     for (std::size_t f = 0; f < kFrames; ++f) {
       e.step();
       const ReplayResult& r = e.result();
-      out.frames.push_back({r.monitor(f, 0).state, r.monitor(f, 0).reason});
+      out.frames.push_back({r.monitor(f, 0).state, r.monitor(f, 0).reason, r.monitor(f, 0).speed_scale});
     }
   } catch (const InputError& err) {
     out.invalid_field = err.field();
@@ -252,6 +281,18 @@ Script randomScript(std::mt19937_64& rng) {
   s.options.hysteresis = u(rng) < 0.5 ? 0.0 : 0.3 * u(rng);
   s.options.min_stop_time = u(rng) < 0.5 ? 0.0 : 2.5 * kDt;
   if (u(rng) < 0.5) s.options.timeout = u(rng) < 0.5 ? 2.5 * kDt : 0.5 * kDt;
+  // Speed and separation in 40 % of the sequences (half of them with speed scaling).
+  if (const double mode = u(rng); mode < 0.4) {
+    SpeedSeparation p;
+    p.human_speed = 1.6 * u(rng);
+    p.reaction_time = 0.1 + 0.2 * u(rng);
+    p.stopping_time = 0.4 * u(rng);
+    p.intrusion = u(rng) < 0.5 ? 0.0 : 0.1 * u(rng);
+    p.uncertainty = u(rng) < 0.5 ? 0.0 : 0.05 * u(rng);
+    p.deceleration = u(rng) < 0.3 ? 1.0 + 3.0 * u(rng) : 0.0;
+    s.options.separation = p;
+    if (mode < 0.2) s.options.scaling = SpeedScaling{0.05 + 0.95 * u(rng), u(rng) < 0.3 ? 0.0 : 0.4 * u(rng)};
+  }
   if (u(rng) < 0.02) {
     const double bad[] = {kNaN, kInf, -0.1, 0.0};
     const double v = bad[rng() % 4];
@@ -266,6 +307,20 @@ Script randomScript(std::mt19937_64& rng) {
         s.invalid_field = "monitor.min_stop_time";
         break;
       default: s.options.timeout = v; s.invalid_field = "monitor.timeout"; break;
+    }
+  } else if (u(rng) < 0.01) {
+    const double bad[] = {kNaN, kInf, -0.1, 0.0, 1.5};
+    const double v = bad[rng() % 5];
+    if (!s.options.separation) {
+      s.options.scaling = SpeedScaling{};
+      s.invalid_field = "monitor.scaling";
+    } else if (rng() % 2) {
+      s.options.separation->deceleration = v == 0.0 || v == 1.5 ? -1.0 : v;
+      s.invalid_field = "monitor.separation.deceleration";
+    } else {
+      if (!s.options.scaling) s.options.scaling = SpeedScaling{};
+      s.options.scaling->creep = v;
+      s.invalid_field = "monitor.scaling.creep";
     }
   }
   const double p_fault = u(rng) < 0.3 ? 0.02 : 0.15;
@@ -289,7 +344,7 @@ Script randomScript(std::mt19937_64& rng) {
 
 TEST(ReferenceModel, AgreesWithTheEngineOnRandomFaultSequences) {
   std::mt19937_64 rng(20261217);
-  std::size_t sequences = 0, frames = 0, stops = 0, runs = 0, invalid = 0;
+  std::size_t sequences = 0, frames = 0, stops = 0, runs = 0, invalid = 0, slowed = 0;
   std::vector<std::size_t> by_reason(static_cast<std::size_t>(Status::InternalError) + 1, 0);
   for (; sequences < 100000; ++sequences) {
     const Script s = randomScript(rng);
@@ -306,13 +361,15 @@ TEST(ReferenceModel, AgreesWithTheEngineOnRandomFaultSequences) {
           << "sequence " << sequences << " frame " << f << ": engine " << toString(e.frames[f].reason) << ", model "
           << toString(m[f].reason);
       ASSERT_EQ(e.frames[f].state, m[f].state) << "sequence " << sequences << " frame " << f;
+      ASSERT_NEAR(e.frames[f].scale, m[f].scale, 1e-12) << "sequence " << sequences << " frame " << f;
+      if (m[f].scale > 0.0 && m[f].scale < 1.0) ++slowed;
       ++by_reason[static_cast<std::size_t>(m[f].reason)];
       (m[f].state == MonitorState::Run ? runs : stops) += 1;
       ++frames;
     }
   }
-  std::printf("%zu sequences (%zu with invalid options), %zu frames: %zu RUN, %zu STOP\n", sequences, invalid, frames,
-              runs, stops);
+  std::printf("%zu sequences (%zu with invalid options), %zu frames: %zu RUN (%zu slowed), %zu STOP\n", sequences,
+              invalid, frames, runs, slowed, stops);
   for (std::size_t k = 0; k < by_reason.size(); ++k)
     std::printf("  %-15s %zu\n", std::string(toString(static_cast<Status>(k))).c_str(), by_reason[k]);
   // Every reason the rule can give on this path was reached, and RUN too.
@@ -321,6 +378,7 @@ TEST(ReferenceModel, AgreesWithTheEngineOnRandomFaultSequences) {
                           Status::Late, Status::NoDistance, Status::InternalError})
     EXPECT_GT(by_reason[static_cast<std::size_t>(st)], 100u) << toString(st);
   EXPECT_GT(invalid, 1000u);
+  EXPECT_GT(slowed, 1000u);  // the scale between creep and 1, hysteresis on the way out
 }
 
 }  // namespace
