@@ -2,8 +2,8 @@
 // For each scenario: `hriprox replay` writes frames.csv, capsules.csv and viewer.html; the page
 // is opened from file:// and, through window.hriproxViewer, checked against frames.csv (what
 // the backend and the monitor said, 9 digits): one capsule mesh per bone, the drawn witness
-// end points and the shown distance after a seek (1e-6 m), RUN and STOP (with the reason) as
-// frames.csv has them, no console error, and a screenshot whose pixels have each actor's colour
+// end points and the shown distance after a seek (1e-6 m), RUN, SLOW (with its speed, from
+// frames.csv's zone and speed_scale) and STOP (with the reason) as frames.csv has them, no console error, and a screenshot whose pixels have each actor's colour
 // where the camera sees that actor's capsules. Screenshots stay in OUT (out/viewer/).
 //
 //   node viewer_test.mjs --hriprox build/tools/hriprox --scenarios models/scenarios \
@@ -53,11 +53,14 @@ function hue(r, g, b) {
 }
 const hueDistance = (a, b) => Math.min(Math.abs(a - b), 360 - Math.abs(a - b));
 
-async function testScenario(browser, name) {
+// `spec` is a scenario name, optionally with replay flags after '+' ("approach+scaling").
+async function testScenario(browser, spec) {
+  const [name, ...flags] = spec.split('+');
   const out = path.join(args.out, name);
   fs.rmSync(out, { recursive: true, force: true });
   const started = Date.now();
-  execFileSync(args.hriprox, ['replay', path.join(args.scenarios, `${name}.yaml`), '--out', out, '--no-plots'],
+  execFileSync(args.hriprox, ['replay', path.join(args.scenarios, `${name}.yaml`), '--out', out, '--no-plots',
+    ...flags.map((f) => `--${f}`)],
     { stdio: ['ignore', 'pipe', 'inherit'] });
   const page_file = path.join(out, 'viewer.html');
   if (!check(fs.existsSync(page_file), `${name}: hriprox replay wrote no viewer.html (built with -DHRIPROX_VIEWER=OFF?)`))
@@ -97,7 +100,11 @@ async function testScenario(browser, name) {
   check(stopFrames.length > 0, `${name}: the replay has no too_close STOP frame to look at`);
   const closest = withDistance.reduce((best, i) => (num(frames.rows[i], 'min_distance') < num(frames.rows[best], 'min_distance') ? i : best), withDistance[0]);
   const stopFrame = stopFrames[Math.floor(stopFrames.length / 2)];
-  const picks = [...new Set([runFrame, stopFrames[0], stopFrame, closest, ...[0.2, 0.5, 0.8].map((q) => withDistance[Math.floor(q * withDistance.length)])])]
+  // With speed scaling, slowed frames too (frames.csv's zone).
+  const slowFrames = c.zone === undefined ? [] : withDistance.filter((i) => frames.rows[i][c.zone] === 'slow');
+  if (flags.includes('scaling')) check(slowFrames.length > 0, `${name}: the replay has no slow frame to look at`);
+  const picks = [...new Set([runFrame, stopFrames[0], stopFrame, closest, ...slowFrames.slice(0, 1),
+    ...slowFrames.slice(-1), ...[0.2, 0.5, 0.8].map((q) => withDistance[Math.floor(q * withDistance.length)])])]
     .filter((f) => f !== undefined);
 
   for (const f of picks) {
@@ -117,8 +124,13 @@ async function testScenario(browser, name) {
     check(Math.abs(shown - d) <= TOLERANCE, `${name} frame ${f}: label "${m.label}" vs min_distance ${d}`);
     check(m.panel.includes(`d = ${d.toFixed(6)} m`) || Math.abs(Number(m.panel.match(/d = (-?[0-9.]+) m/)[1]) - d) <= TOLERANCE,
       `${name} frame ${f}: panel "${m.panel}" vs min_distance ${d}`);
-    const state = row[c.state];
+    const slow = c.zone !== undefined && row[c.zone] === 'slow';
+    const state = slow ? 'SLOW' : row[c.state];
     check(m.shownState === state && m.panel.startsWith(state), `${name} frame ${f}: panel shows "${m.panel}", frames.csv ${state}`);
+    if (slow) {
+      const pct = `at ${(100 * num(row, 'speed_scale')).toFixed(0)} % speed`;
+      check(m.panel.includes(pct), `${name} frame ${f}: SLOW panel "${m.panel}" without "${pct}"`);
+    }
     if (state === 'STOP') check(m.panel.includes(`(${row[c.reason]})`), `${name} frame ${f}: STOP without reason ${row[c.reason]}`);
 
     // capsules.csv: the backend's witness points lie on the surfaces of the two links it
@@ -230,7 +242,7 @@ try {
 }
 try {
   fs.mkdirSync(args.out, { recursive: true });
-  for (const name of (args.only || 'crossing,assembly').split(',')) await testScenario(browser, name);
+  for (const name of (args.only || 'crossing,assembly,approach+scaling').split(',')) await testScenario(browser, name);
 } finally {
   await browser.close();
 }
