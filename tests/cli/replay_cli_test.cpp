@@ -166,9 +166,13 @@ TEST_F(ReplayCli, SeparationMonitoringWritesItsThresholds) {
 TEST_F(ReplayCli, SpeedScalingWritesScaleAndZone) {
   const fs::path out = dir_ / "scaling";
   const CommandRun r =
-      runCli("replay '" + kScenarios + "/approach.yaml' --scaling --no-plots --out '" + out.string() + "'");
+      runCli("replay '" + kScenarios + "/approach.yaml' --scaling --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_NE(r.output.find("speed scaling: creep 0.1, margin 0 m"), std::string::npos) << r.output;
+  if (std::system("command -v gnuplot >/dev/null 2>&1") == 0) {  // speed scale and distance over time
+    EXPECT_GT(fs::file_size(out / "speed_scale.png"), 1000u);
+    EXPECT_GT(fs::file_size(out / "speed_scale.svg"), 1000u);
+  }
   const std::string frames = slurp(out / "frames.csv");
   EXPECT_NE(frames.substr(0, frames.find('\n')).find(",speed_scale,zone,"), std::string::npos);
   EXPECT_NE(frames.find(",slow,"), std::string::npos);

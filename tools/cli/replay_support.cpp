@@ -87,6 +87,12 @@ PlotOutcome writeReplayPlots(const scenario::Scenario& sc, const scenario::Repla
   if (!robot.empty())
     figures.push_back({"distance", "Minimum distance " + robot + " - humans, stop intervals shaded",
                        "signed distance (m)", {"min_distance"}, {"minimum distance"}, true});
+  // Speed scaling: how fast the robot may move against how close the person is (one axis:
+  // metres for the distances, the fraction of the commanded speed for the scale).
+  if (!robot.empty() && sc.monitor.scaling)
+    figures.push_back({"speed_scale", "Speed scale and distance " + robot + " - humans, stop intervals shaded",
+                       "distance (m) / speed scale", {"min_distance", "threshold", "speed_scale"},
+                       {"minimum distance (m)", "stop threshold S_p(creep v_r) (m)", "speed scale s"}, false});
 
   char threshold[32];
   std::snprintf(threshold, sizeof threshold, "%g", sc.monitor.threshold);
