@@ -51,12 +51,16 @@ void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
   for (std::size_t k = 0; k < nb; ++k) {
     const Bone& b = bones[k];
     const Node& own = nodes[b.node];
-    double own_reach = b.end.norm();
-    if (own.joint.type == JointType::Revolute)
-      own_reach = (b.end - b.end.dot(own.joint.axis) * own.joint.axis).norm();
+    // The segment's farther end bounds every point of it (distance to a point or a line is
+    // convex along the segment).
+    double own_reach = std::max(b.start.norm(), b.end.norm());
+    if (own.joint.type == JointType::Revolute) {
+      auto off_axis = [&](const Eigen::Vector3d& p) { return (p - p.dot(own.joint.axis) * own.joint.axis).norm(); };
+      own_reach = std::max(off_axis(b.start), off_axis(b.end));
+    }
     reach_rot[b.node * nb + k] = own_reach;
     moves[b.node * nb + k] = 1;
-    double chain = b.end.norm();  // from the current ancestor's origin to the bone's far point
+    double chain = std::max(b.start.norm(), b.end.norm());  // from the current ancestor's origin to the bone's far point
     for (int m = b.node; nodes[m].parent >= 0; m = nodes[m].parent) {
       chain += nodes[m].offset.norm();
       reach_rot[nodes[m].parent * nb + k] = chain;

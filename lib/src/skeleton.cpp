@@ -126,6 +126,7 @@ int Skeleton::addBone(Bone bone) {
   if (!(std::isfinite(bone.surface_radius) && bone.surface_radius >= 0.0))
     throw InputError("", 0, bone.name, "expected a finite surface radius >= 0");
   if (!bone.end.allFinite()) throw InputError("", 0, bone.name, "expected a finite end point");
+  if (!bone.start.allFinite()) throw InputError("", 0, bone.name, "expected a finite start point");
   if (bone.name.empty()) bone.name = nodes_[bone.node].name;
   if (findBone(bone.name) >= 0) throw InputError("", 0, bone.name, "a bone of this name exists already");
   bones_.push_back(std::move(bone));

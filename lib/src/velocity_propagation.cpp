@@ -125,8 +125,9 @@ void boneVelocities(const Skeleton& skeleton, std::span<const Eigen::Isometry3d>
     const auto node = static_cast<std::size_t>(bones[k].node);
     const NodeVelocity& v = node_velocities[node];
     BoneVelocity& out = bone_velocities[k];
-    out.start = v.linear;
-    out.end = v.linear + v.angular.cross(poses[node].linear() * bones[k].end);
+    const Eigen::Matrix3d r = poses[node].linear();
+    out.start = v.linear + v.angular.cross(r * bones[k].start);
+    out.end = v.linear + v.angular.cross(r * bones[k].end);
     out.angular = v.angular;
     out.speed = std::max(out.start.norm(), out.end.norm());
   }

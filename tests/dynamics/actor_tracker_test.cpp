@@ -72,6 +72,44 @@ TEST(ActorTracker, ExactRatesVelocitiesAndEquation1RadiiOnConstantRates) {
   }
 }
 
+// Offset segments (start off the node origin, as fitted capsules have): the eq. 1 radius takes
+// the faster of the two segment ends, checked against central differences of the capsule
+// ends that forward kinematics places (not against the tracker's own velocities). The PA-10's
+// S1 bone is turned into one whose start, far from the S1 axis, is its faster end.
+TEST(ActorTracker, OffsetSegmentRadiiUseTheFasterEndByNumericalDifferentiation) {
+  const auto base = ht::withOffsetSegments(*ht::makePa10());
+  auto robot = std::make_shared<Skeleton>();
+  robot->name = "pa10_offset";
+  for (const Node& n : base->nodes()) robot->addNode(n);
+  for (Bone b : base->bones()) {
+    if (b.name == "S1") b.start = Eigen::Vector3d(0.25, 0.0, 0.05), b.end = Eigen::Vector3d(0.0, 0.01, 0.1);
+    robot->addBone(b);
+  }
+  const Ramp ramp(*robot);
+  TrackerOptions o;
+  o.estimator = RateEstimator::FiniteDifference;
+  o.radius.period = 0.01;
+  ActorTracker tracker(robot, o);
+  for (int k = 0; k < 10; ++k) ASSERT_EQ(tracker.push(0.01 * k, ramp.at(0.01 * k), Eigen::Isometry3d::Identity()), Status::Ok);
+  const double t = 0.09, h = 1e-6;
+  std::vector<Eigen::Isometry3d> plus(robot->nodes().size()), minus(plus.size());
+  std::vector<Capsule> cp(robot->bones().size()), cm(cp.size());
+  forwardKinematics(*robot, ramp.at(t + h), Eigen::Isometry3d::Identity(), plus);
+  forwardKinematics(*robot, ramp.at(t - h), Eigen::Isometry3d::Identity(), minus);
+  boneCapsules(*robot, plus, cp);
+  boneCapsules(*robot, minus, cm);
+  int start_faster = 0;
+  for (std::size_t k = 0; k < cp.size(); ++k) {
+    const double va = ((cp[k].a - cm[k].a) / (2 * h)).norm(), vb = ((cp[k].b - cm[k].b) / (2 * h)).norm();
+    start_faster += va > vb + 1e-3;
+    EXPECT_NEAR(tracker.linkSpeeds()[k], std::max(va, vb), 1e-7) << robot->bones()[k].name;
+    EXPECT_NEAR(tracker.capsules()[k].radius, robot->bones()[k].surface_radius + std::max(va, vb) * 0.01, 1e-9)
+        << robot->bones()[k].name;
+  }
+  EXPECT_GE(start_faster, 1);  // the S1 bone at least: a radius from the end point alone would be short
+  EXPECT_GT(tracker.linkSpeeds()[1], 0.0);
+}
+
 TEST(ActorTracker, ConservativeRadiiUseSpeedAngularSpeedAndHorizon) {
   const auto robot = ht::pa10Model();
   const Ramp ramp(*robot);

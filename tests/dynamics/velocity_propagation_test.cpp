@@ -250,6 +250,38 @@ TEST(VelocityPropagation, PaperLocalFrameRecursionAgreesWhenReadTheStandardWay) 
   EXPECT_GT(worst_literal, 0.1);
 }
 
+// Bones whose segments are off the joint axes (start away from the node origin, as a fitted
+// capsule's): both ends' velocities against central differences of the capsule ends that
+// forwardKinematics and boneCapsules place.
+TEST(VelocityPropagation, OffsetSegmentsMatchFiniteDifferences) {
+  using hriprox::testing::withOffsetSegments;
+  expectWithin(compareWithFiniteDifferences(*withOffsetSegments(*hriprox::testing::humanModel()), 31));
+  expectWithin(compareWithFiniteDifferences(*withOffsetSegments(*hriprox::testing::pa10Model()), 32));
+  const auto every = withOffsetSegments(*hriprox::testing::makeAllJointTypes());
+  for (unsigned seed = 33; seed < 36; ++seed) expectWithin(compareWithFiniteDifferences(*every, seed));
+}
+
+// boneCapsules places a segment by its node's pose: a = pose · start, b = pose · end.
+TEST(VelocityPropagation, OffsetSegmentCapsulesFollowTheNodePose) {
+  const auto s = hriprox::testing::withOffsetSegments(*hriprox::testing::makeAllJointTypes());
+  const Motion motion(*s, 37);
+  std::vector<double> q(s->coordinateCount()), qd(s->coordinateCount());
+  motion.at(0.8, q, qd);
+  std::vector<Eigen::Isometry3d> poses(s->nodes().size());
+  std::vector<Capsule> capsules(s->bones().size());
+  forwardKinematics(*s, q, motion.base(0.8), poses);
+  boneCapsules(*s, poses, capsules);
+  for (std::size_t k = 0; k < capsules.size(); ++k) {
+    const Bone& b = s->bones()[k];
+    const Eigen::Isometry3d& t = poses[static_cast<std::size_t>(b.node)];
+    // By hand: rotate, then translate.
+    EXPECT_LT((capsules[k].a - (t.linear() * b.start + t.translation())).norm(), 1e-15);
+    EXPECT_LT((capsules[k].b - (t.linear() * b.end + t.translation())).norm(), 1e-15);
+    EXPECT_GT((capsules[k].a - t.translation()).norm(), 0.01);  // really off the origin
+    EXPECT_EQ(capsules[k].radius, b.surface_radius);
+  }
+}
+
 // A constant rate about one revolute joint: the tip's speed is exactly ω·distance to the axis.
 TEST(VelocityPropagation, RevoluteTipSpeedIsOmegaTimesLever) {
   const auto robot = hriprox::testing::makePa10();

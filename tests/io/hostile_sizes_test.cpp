@@ -161,7 +161,9 @@ TEST(HostileSizes, UrdfChainOf10000LinksIsRead) {
   ASSERT_EQ(s.nodes().size(), 10000u);
   EXPECT_EQ(s.coordinateCount(), 9999u);
   EXPECT_EQ(s.nodes().back().parent, 9998);
-  EXPECT_EQ(s.bones()[0].child, 1);
+  // One fitted bone per link (the identical links are fitted once).
+  ASSERT_EQ(s.bones().size(), 10000u);
+  EXPECT_EQ(s.bones().back().node, 9999);
   // The joint-tree check walks each link once: a loop through all 10^4 is found.
   std::string loop = hriprox::testing::urdfChain(10000);
   loop.insert(loop.find("</robot>"),

@@ -54,9 +54,11 @@ TEST_F(Cli, ModelJsonOfPa10) {
 
 TEST_F(Cli, ModelTableOfPandaAndBvh) {
   HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
-  CommandRun r = run("model '" + panda + "' --package example-robot-data='" + hriprox::testing::dataPath("urdf/panda_meshes") + "'");
+  // --bone-bound: the table without the fit (FitCli and the Python model test run the fitted one).
+  CommandRun r = run("model '" + panda + "' --bone-bound --package example-robot-data='" + hriprox::testing::dataPath("urdf/panda_meshes") + "'");
   ASSERT_EQ(r.status, 0) << r.out;
-  EXPECT_NE(r.out.find("model panda: 13 nodes, 8 coordinates, 13 bones"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("model panda: 13 nodes, 8 coordinates, 11 bones"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find(" origin "), std::string::npos) << r.out;  // bone-bound segments start at the link origin
   EXPECT_NE(r.out.find("mimic panda_finger_joint1"), std::string::npos);
   r = run("model '" + hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh") + "'");
   ASSERT_EQ(r.status, 0) << r.out;

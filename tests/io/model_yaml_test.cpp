@@ -116,6 +116,44 @@ TEST(ModelFiles, WriteThenParseGivesTheSameSkeleton) {
   }
 }
 
+// A bone's own segment (`start`, default the node origin): read, written and read again; a
+// file without it keeps its meaning (start at the origin).
+TEST(ModelFiles, BoneSegmentStartIsReadWrittenAndDefaultsToTheOrigin) {
+  const std::string text = R"(name: offset
+nodes:
+  - name: a
+    bones:
+      - {name: shifted, start: [0.01, -0.02, 0.03], end: [0.1, 0.2, 0.3], radius: 0.05}
+      - {name: plain, end: [0, 0, 0.4], radius: 0.02}
+  - name: b
+    parent: a
+    offset: [0, 0, 0.5]
+    joint: {type: revolute, axis: [1, 0, 0]}
+    bone: {start: [0, 0.1, 0], to: c, radius: 0.01}
+  - name: c
+    parent: b
+    offset: [0, 0, 0.25]
+)";
+  const Skeleton a = parseModelYaml(text, "offset.yaml");
+  ASSERT_EQ(a.bones().size(), 3u);
+  EXPECT_EQ(a.bones()[0].start, Eigen::Vector3d(0.01, -0.02, 0.03));
+  EXPECT_EQ(a.bones()[1].start, Eigen::Vector3d::Zero());
+  EXPECT_EQ(a.bones()[2].start, Eigen::Vector3d(0, 0.1, 0));
+  EXPECT_EQ(a.bones()[2].end, Eigen::Vector3d(0, 0, 0.25));  // `to: c` = c's origin
+  const std::string written = writeModelYaml(a);
+  EXPECT_NE(written.find("start: [0.01"), std::string::npos) << written;
+  EXPECT_EQ(written.find("start: [0, 0, 0]"), std::string::npos) << written;  // the default is not written
+  const Skeleton b = parseModelYaml(written, "written.yaml");
+  for (std::size_t k = 0; k < a.bones().size(); ++k) {
+    EXPECT_EQ(a.bones()[k].start, b.bones()[k].start) << k;
+    EXPECT_EQ(a.bones()[k].end, b.bones()[k].end) << k;
+    EXPECT_EQ(a.bones()[k].child, b.bones()[k].child) << k;
+  }
+  // gypsy18.yaml has no `start`: every bone starts at its node's origin.
+  const Skeleton human = readModelYaml(kHuman);
+  for (const Bone& bone : human.bones()) EXPECT_EQ(bone.start, Eigen::Vector3d::Zero());
+}
+
 InputError modelError(const std::string& text) {
   try {
     parseModelYaml(text, "m.yaml");

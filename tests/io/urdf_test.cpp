@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <random>
@@ -11,7 +12,9 @@
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/io/model_yaml.hpp"
+#include "hriprox/io/mesh.hpp"
 #include "hriprox/io/urdf.hpp"
+#include "hriprox/volume/capsule_fit.hpp"
 #include "support/data_files.hpp"
 
 namespace hriprox::io {
@@ -43,12 +46,19 @@ LoadOptions quietLoad() {
   return o;
 }
 
+// Kinematics only: the bone-bound capsules (no fit) keep these tests fast.
+UrdfOptions pandaKinematics() {
+  UrdfOptions o = pandaOptions();
+  o.bone_bound = true;
+  return o;
+}
+
 TEST(Urdf, PandaJointsAndLimits) {
   HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
-  const Skeleton s = readUrdf(kPanda, pandaOptions());
+  const Skeleton s = readUrdf(kPanda, pandaKinematics());
   EXPECT_EQ(s.name, "panda");
   ASSERT_EQ(s.nodes().size(), 13u);  // links 0–8, hand, hand_tcp, two fingers
-  EXPECT_EQ(s.bones().size(), 13u);
+  EXPECT_EQ(s.bones().size(), 11u);  // panda_link8 and panda_hand_tcp have no geometry
   // 7 arm joints and finger_joint1; finger_joint2 mimics finger_joint1.
   ASSERT_EQ(s.coordinateCount(), 8u);
   const double lower[] = {-2.8973, -1.7628, -2.8973, -3.0718, -2.8973, -0.0175, -2.8973};
@@ -70,7 +80,7 @@ TEST(Urdf, PandaJointsAndLimits) {
 
 TEST(Urdf, PandaHomePoseByHand) {
   HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
-  const Skeleton s = readUrdf(kPanda, pandaOptions());
+  const Skeleton s = readUrdf(kPanda, pandaKinematics());
   std::vector<double> q(s.coordinateCount(), 0.0);
   q[7] = 0.03;  // fingers 3 cm open each
   std::vector<Eigen::Isometry3d> poses(s.nodes().size());
@@ -93,42 +103,93 @@ TEST(Urdf, PandaHomePoseByHand) {
   EXPECT_NEAR(std::abs(gap.x()), std::abs(gap.y()), 1e-12);
 }
 
-TEST(Urdf, PandaRadiiFromTheCollisionMeshes) {
+// Each link's capsule is the free-axis minimum-volume capsule of its collision mesh: it holds
+// every vertex, and where the bone-bound capsule of a link whose child frame sits at its own
+// origin becomes a sphere (panda_link1, panda_link5: 0.20 and 0.27 m radius), it is a fraction
+// of it.
+TEST(Urdf, PandaCapsulesFittedToTheCollisionMeshes) {
   HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
   std::vector<std::string> warnings;
-  const Skeleton s = readUrdf(kPanda, pandaOptions(&warnings));
-  for (const Bone& b : s.bones()) {
-    EXPECT_TRUE(std::isfinite(b.surface_radius));
-    EXPECT_LT(b.surface_radius, 0.3) << b.name;
+  const UrdfRobot robot = readUrdfRobot(kPanda, pandaOptions(&warnings));
+  const Skeleton& s = robot.skeleton;
+  ASSERT_EQ(robot.links.size(), s.bones().size());
+  EXPECT_EQ(robot.without_geometry, (std::vector<std::string>{"panda_link8", "panda_hand_tcp"}));
+  ASSERT_EQ(warnings.size(), 2u);
+  EXPECT_NE(warnings[0].find("panda_link8"), std::string::npos) << warnings[0];
+  const Skeleton old = readUrdf(kPanda, pandaKinematics());
+  ASSERT_EQ(old.bones().size(), s.bones().size());
+  double fitted_total = 0, bound_total = 0;
+  for (std::size_t k = 0; k < s.bones().size(); ++k) {
+    const Bone& b = s.bones()[k];
+    const Capsule c{b.start, b.end, b.surface_radius};
+    // Every vertex of the link's mesh, read again from the file (link frame = node frame).
+    const LinkFit& fit = robot.links[k];
+    EXPECT_EQ(fit.link, b.name);
+    ASSERT_FALSE(fit.geometry.empty());
+    for (const std::string& g : fit.geometry) {
+      if (g.find(".stl") == std::string::npos) continue;  // the fingers' boxes
+      const auto vertices = volumes::uniqueVertices(readMesh(g));
+      EXPECT_LE(volumes::farthestFromSegment(vertices, c), c.radius) << b.name;
+    }
+    EXPECT_LE(volumes::farthestFromSegment(fit.balls, c), c.radius) << b.name;
+    const Bone& o = old.bones()[k];
+    const Capsule oc{o.start, o.end, o.surface_radius};
+    EXPECT_LE(volume(c), volume(oc) * (1 + 1e-9)) << b.name;
+    fitted_total += volume(c);
+    bound_total += volume(oc);
   }
-  // Arm links carry meshes: their radii are fitted (not the default).
-  for (int k = 0; k <= 7; ++k) {
-    const Bone& b = s.bones()[static_cast<std::size_t>(s.findBone("panda_link" + std::to_string(k)))];
-    EXPECT_GT(b.surface_radius, 0.05) << b.name;
-    EXPECT_NE(b.surface_radius, 0.05) << b.name;
-  }
-  // panda_link8 has no geometry at all: the default, with a warning.
-  EXPECT_EQ(s.bones()[static_cast<std::size_t>(s.findBone("panda_link8"))].surface_radius, 0.05);
-  ASSERT_FALSE(warnings.empty());
-  EXPECT_NE(warnings[0].find("panda_link8"), std::string::npos);
-  // Without the package mapping the meshes cannot be found: warnings, default radii.
-  std::vector<std::string> unresolved;
-  UrdfOptions bare;
-  bare.warn = [&](const std::string& m) { unresolved.push_back(m); };
-  const Skeleton t = readUrdf(kPanda, bare);
-  EXPECT_GE(unresolved.size(), 9u);
-  EXPECT_NE(unresolved[0].find("package://example-robot-data"), std::string::npos);
+  const auto vol = [](const Skeleton& k, const char* name) {
+    const Bone& b = k.bones()[static_cast<std::size_t>(k.findBone(name))];
+    return volume(Capsule{b.start, b.end, b.surface_radius});
+  };
+  EXPECT_NEAR(old.bones()[static_cast<std::size_t>(old.findBone("panda_link1"))].surface_radius, 0.1998, 1e-4);
+  EXPECT_LT(vol(s, "panda_link1"), 0.2 * vol(old, "panda_link1"));
+  EXPECT_LT(vol(s, "panda_link5"), 0.1 * vol(old, "panda_link5"));
+  std::printf("Panda: fitted capsules %.0f cm^3, bone-bound %.0f cm^3\n", fitted_total * 1e6, bound_total * 1e6);
   // A search path holding a folder named after the package works as well.
-  UrdfOptions searched;
-  searched.warn = [](const std::string&) {};
+  UrdfOptions searched = quietOptions();
+  searched.bone_bound = true;  // the same meshes found: the same (bone-bound, fast) radii
   const std::string parent = std::string(HRIPROX_BINARY_DIR) + "/urdf_test_packages";
   std::filesystem::create_directories(parent);
   std::filesystem::remove(parent + "/example-robot-data");
   std::filesystem::create_directory_symlink(kPandaMeshes, parent + "/example-robot-data");
   searched.package_paths = {parent};
   const Skeleton u = readUrdf(kPanda, searched);
-  for (std::size_t k = 0; k < s.bones().size(); ++k) EXPECT_EQ(u.bones()[k].surface_radius, s.bones()[k].surface_radius);
+  ASSERT_EQ(u.bones().size(), old.bones().size());
+  for (std::size_t k = 0; k < old.bones().size(); ++k) EXPECT_EQ(u.bones()[k].surface_radius, old.bones()[k].surface_radius);
   std::filesystem::remove_all(parent);
+}
+
+// A mesh that cannot be found is an error naming it and how to give the package (never a
+// default radius: that would draw the robot thinner than it is).
+TEST(Urdf, MissingPackageMeshIsAnError) {
+  HRIPROX_DATA_OR_SKIP(kPanda, "urdf/panda.urdf");
+  UrdfOptions bare = quietOptions();
+  bare.package_hint = "--package NAME=DIR";
+  try {
+    readUrdf(kPanda, bare);
+    ADD_FAILURE() << "no error without the package";
+  } catch (const InputError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find("package://example-robot-data/robots/panda_description/meshes/collision/link0.stl"), std::string::npos) << m;
+    EXPECT_NE(m.find("'example-robot-data' with --package NAME=DIR"), std::string::npos) << m;
+    EXPECT_NE(m.find("link panda_link0"), std::string::npos) << m;
+    EXPECT_GT(e.line(), 0);
+  }
+  UrdfOptions bound = bare;
+  bound.bone_bound = true;
+  EXPECT_THROW(readUrdf(kPanda, bound), InputError);
+  // A relative mesh path that does not exist.
+  const std::string xml =
+      "<robot name=\"r\">\n<link name=\"a\"><collision><geometry><mesh filename=\"no/such.stl\"/></geometry></collision></link>\n"
+      "<link name=\"b\"/><joint name=\"j\" type=\"fixed\"><parent link=\"a\"/><child link=\"b\"/></joint>\n</robot>\n";
+  try {
+    parseUrdf(xml, "r.urdf", quietOptions());
+    ADD_FAILURE() << "no error for a missing mesh";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("no/such.stl"), std::string::npos) << e.what();
+    EXPECT_EQ(e.line(), 2);
+  }
 }
 
 TEST(Urdf, Pa10FromUrdfAndFromTheModelFileGiveTheSamePoses) {
@@ -150,20 +211,45 @@ TEST(Urdf, Pa10FromUrdfAndFromTheModelFileGiveTheSamePoses) {
   }
 }
 
-TEST(Urdf, RadiiOfPrimitiveGeometry) {
+// Primitives: the fitted capsule of a sphere is the sphere, of a capsule the capsule, of a box
+// lies along its long axis; a cylinder's (a 64-gon circumscribing it, conservative) holds the
+// cylinder and is no larger than the bone-bound one. Links without geometry get no bone.
+TEST(Urdf, CapsulesOfPrimitiveGeometry) {
   const Skeleton u = readUrdf(kPa10Like, quietOptions());
-  const auto radius = [&](const char* n) { return u.bones()[static_cast<std::size_t>(u.findBone(n))].surface_radius; };
-  // Cylinder centred on the bone (0…0.2): its radius, within the polygon's 1/cos(π/64).
+  const auto bone = [&](const char* n) -> const Bone& { return u.bones()[static_cast<std::size_t>(u.findBone(n))]; };
+  ASSERT_EQ(u.bones().size(), 4u);  // E1, E2, W1, W2 have no geometry
+  EXPECT_LT(u.findBone("E1"), 0);
+  // Sphere of 0.1 at the origin.
+  EXPECT_LT((bone("S1").end - bone("S1").start).norm(), 1e-6);
+  EXPECT_NEAR(bone("S1").surface_radius, 0.1, 1e-12);
+  EXPECT_LT(bone("S1").start.norm(), 1e-6);
+  // Capsule radius 0.05, length 0.17 centred at z = 0.085: exactly itself.
+  EXPECT_NEAR(bone("S3").surface_radius, 0.05, 1e-9);
+  EXPECT_NEAR(std::abs(bone("S3").end.z() - bone("S3").start.z()), 0.17, 1e-7);
+  EXPECT_NEAR(0.5 * (bone("S3").end + bone("S3").start).z(), 0.085, 1e-7);
+  // Box 0.1 × 0.2 × 0.28 centred at z = 0.14: along z.
+  const Eigen::Vector3d box_axis = (bone("S2").end - bone("S2").start).normalized();
+  EXPECT_GT(std::abs(box_axis.z()), std::cos(1e-3));
+  // Cylinder r 0.115, l 0.2 at z = 0.1: holds the cylinder's rims.
+  const Bone& base = bone("base");
+  const Capsule bc{base.start, base.end, base.surface_radius};
+  for (int i = 0; i < 360; ++i)
+    for (const double z : {0.0, 0.2}) {
+      const double a = 2 * std::numbers::pi * i / 360;
+      const Eigen::Vector3d p(0.115 * std::cos(a), 0.115 * std::sin(a), z);
+      EXPECT_LE(volumes::farthestFromSegment(std::vector<Eigen::Vector3d>{p}, bc), bc.radius);
+    }
+  // The bone-bound capsules as before (UrdfOptions::bone_bound): on the segment to the child.
+  UrdfOptions bound = quietOptions();
+  bound.bone_bound = true;
+  const Skeleton b = readUrdf(kPa10Like, bound);
+  const auto radius = [&](const char* n) { return b.bones()[static_cast<std::size_t>(b.findBone(n))].surface_radius; };
   EXPECT_GE(radius("base"), 0.115);
   EXPECT_LT(radius("base"), 0.115 / std::cos(std::numbers::pi / 64) + 1e-12);
-  // Sphere of 0.1 at the origin of a 0.115 bone: exactly 0.1.
   EXPECT_DOUBLE_EQ(radius("S1"), 0.1);
-  // Box 0.1 × 0.2 × 0.28 along a 0.28 bone: the corner distance hypot(0.05, 0.1).
   EXPECT_NEAR(radius("S2"), std::hypot(0.05, 0.1), 1e-15);
-  // Capsule radius 0.05, length 0.17 lying on a 0.17 bone: exactly 0.05.
   EXPECT_NEAR(radius("S3"), 0.05, 1e-15);
-  // Links without geometry: the default radius.
-  EXPECT_EQ(radius("E1"), 0.05);
+  EXPECT_LE(volume(bc), volume(Capsule{Eigen::Vector3d::Zero(), b.bones()[0].end, radius("base")}) * (1 + 1e-9));
   // The same through loadSkeleton.
   EXPECT_EQ(loadSkeleton(kPa10Like, quietLoad()).nodes().size(), 8u);
 }
@@ -195,14 +281,14 @@ TEST(Urdf, RpyOriginsAndVisualGeometryByHand) {
   const std::vector<double> q = {std::numbers::pi / 2};
   forwardKinematics(s, q, Eigen::Isometry3d::Identity(), poses);
   EXPECT_LT((poses[2].translation() - Eigen::Vector3d(0, 0, 0.5)).norm(), 1e-15);
-  // Visual geometry stands in for missing collision geometry: base bone (0.1 long) holds the
-  // sphere at its start, radius 0.07.
-  EXPECT_DOUBLE_EQ(s.bones()[0].surface_radius, 0.07);
-  // `upper` has no geometry: the default and a warning; `tool` is a bare end frame: radius 0.
-  EXPECT_EQ(s.bones()[1].surface_radius, 0.05);
-  EXPECT_EQ(s.bones()[2].surface_radius, 0.0);
-  ASSERT_EQ(warnings.size(), 1u);
+  // Visual geometry stands in for missing collision geometry: the base's capsule is its
+  // sphere, radius 0.07.
+  ASSERT_EQ(s.bones().size(), 1u);
+  EXPECT_NEAR(s.bones()[0].surface_radius, 0.07, 1e-12);
+  // `upper` and `tool` have no geometry: no bone, a warning each.
+  ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("'upper'"), std::string::npos);
+  EXPECT_NE(warnings[1].find("'tool'"), std::string::npos);
 }
 
 InputError urdfError(const std::string& xml, UrdfOptions options = {}) {

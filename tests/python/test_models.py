@@ -34,6 +34,7 @@ def check_against_model_json(skeleton, cli_args):
     assert [("rad" if a else "m") for a in skeleton.angular] == [c["unit"] for c in coords]
     assert skeleton.bone_names == [b["name"] for b in j["bones"]]
     assert [skeleton.node_names[i] for i in skeleton.bone_nodes] == [b["node"] for b in j["bones"]]
+    assert skeleton.bone_starts.tolist() == [b["start"] for b in j["bones"]]
     assert skeleton.bone_ends.tolist() == [b["end"] for b in j["bones"]]
     assert skeleton.surface_radii.tolist() == [b["surface_radius"] for b in j["bones"]]
 
@@ -51,8 +52,16 @@ def test_yaml_models_equal_the_cli(pa10, gypsy18):
 def test_urdf_with_packages_equals_the_cli():
     s = hriprox.load_skeleton(str(PANDA), packages={"example-robot-data": str(PANDA_MESHES)})
     check_against_model_json(s, [PANDA, "--package", f"example-robot-data={PANDA_MESHES}"])
-    pairs = hriprox.load_skeleton(str(PANDA), packages=[("example-robot-data", str(PANDA_MESHES))])
-    assert pairs.surface_radii.tolist() == s.surface_radii.tolist()
+    # Fitted capsules by default (their own segment start), the earlier ones on request.
+    assert any(np.linalg.norm(s.bone_starts, axis=1) > 0)
+    bound = hriprox.load_skeleton(str(PANDA), packages={"example-robot-data": str(PANDA_MESHES)}, bone_bound=True)
+    check_against_model_json(bound, [PANDA, "--package", f"example-robot-data={PANDA_MESHES}", "--bone-bound"])
+    assert not bound.bone_starts.any()
+    pairs = hriprox.load_skeleton(str(PANDA), packages=[("example-robot-data", str(PANDA_MESHES))], bone_bound=True)
+    assert pairs.surface_radii.tolist() == bound.surface_radii.tolist()
+    # A mesh that cannot be found is an error that names it and the packages argument.
+    with pytest.raises(hriprox.InputError, match=r"link0\.stl.*packages=\{name: directory\}"):
+        hriprox.load_skeleton(str(PANDA))
 
 
 @pytest.mark.skipif(not BVH.exists(), reason="no ../shared/data")
@@ -90,10 +99,11 @@ def test_forward_kinematics_capsules_shapes_and_base(pa10):
     q = np.random.default_rng(8).uniform(pa10.lower, pa10.upper, (5, pa10.dof))
     fk = hriprox.forward_kinematics(pa10, q)
     assert fk["poses"].shape == (5, 8, 4, 4) and fk["a"].shape == (5, 8, 3) and fk["radius"].shape == (5, 8)
-    # Each capsule starts at its node's origin and ends at its end point in the node frame.
+    # Each capsule runs from its start to its end point, both in its node's frame.
     nodes = pa10.bone_nodes
     node_poses = fk["poses"][:, nodes]
-    np.testing.assert_array_equal(fk["a"], node_poses[..., :3, 3])
+    starts = np.einsum("bnij,nj->bni", node_poses[..., :3, :3], pa10.bone_starts) + node_poses[..., :3, 3]
+    np.testing.assert_allclose(fk["a"], starts, atol=1e-15)
     ends = np.einsum("bnij,nj->bni", node_poses[..., :3, :3], pa10.bone_ends) + node_poses[..., :3, 3]
     np.testing.assert_allclose(fk["b"], ends, atol=1e-15)
     np.testing.assert_array_equal(fk["radius"], np.broadcast_to(pa10.surface_radii, (5, 8)))

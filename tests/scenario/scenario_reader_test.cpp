@@ -79,6 +79,35 @@ TEST_F(ScenarioFiles, ShippedScenariosLoad) {
   EXPECT_EQ(c->plots.rate_coordinate, "robot/S1");
 }
 
+// A URDF robot's package:// meshes come from the actor's `packages:` (relative to the scenario
+// file); without it the scenario is refused, naming the mesh and the key, instead of running
+// with capsules thinner than the robot.
+TEST_F(ScenarioFiles, UrdfRobotTakesPackagesOrNamesTheMissingMesh) {
+  const std::string data = std::string(HRIPROX_SHARED_DATA) + "/urdf";
+  fs::create_directory_symlink(data, dir_ / "urdf");
+  const std::string rest = "    motion: {waypoints: {start: {panda_joint1: 0}}}\n  - name: human\n    kind: human\n    model: " + kModels +
+                           "/human/gypsy18.yaml\nchecks:\n  - {robot: panda, humans: [human]}\n";
+  const std::string bare = write("bare.yaml", "name: t\nperiod: 0.1\nduration: 1\nactors:\n  - name: panda\n    model: urdf/panda.urdf\n" + rest);
+  const std::string e = errorOf(bare);
+  EXPECT_NE(e.find("package://example-robot-data/robots/panda_description/meshes/collision/link0.stl"), std::string::npos) << e;
+  EXPECT_NE(e.find("packages:"), std::string::npos) << e;
+  EXPECT_NE(e.find("actors.panda.packages"), std::string::npos) << e;
+  const std::string with = write("with.yaml", "name: t\nperiod: 0.1\nduration: 1\nactors:\n  - name: panda\n    model: urdf/panda.urdf\n"
+                                              "    packages: {example-robot-data: urdf/panda_meshes}\n" + rest);
+  std::shared_ptr<const scenario::Scenario> sc;
+  try {
+    sc = io::readScenario(with);
+  } catch (const InputError& error) {
+    FAIL() << error.what();
+  }
+  const auto& panda = sc->actors[static_cast<std::size_t>(sc->findActor("panda"))];
+  EXPECT_EQ(panda.skeleton->bones().size(), 11u);
+  // Fitted to the meshes (the fingers are boxes: 0.017 m); never the old 0.05 m default.
+  for (const Bone& b : panda.skeleton->bones()) EXPECT_GT(b.surface_radius, 0.015) << b.name;
+  EXPECT_NE(errorOf(write("badpk.yaml", "name: t\nperiod: 0.1\nduration: 1\nactors:\n  - name: panda\n    model: urdf/panda.urdf\n"
+                                        "    packages: [urdf]\n" + rest)).find("a map of package names"), std::string::npos);
+}
+
 TEST_F(ScenarioFiles, MissingActorNamesFileLineAndTheKnownActors) {
   const std::string path = write("missing.yaml", scenario("", "checks:\n  - robot: robot\n    humans: [operator]\n"));
   const std::string msg = errorOf(path);

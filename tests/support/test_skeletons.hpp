@@ -124,6 +124,25 @@ inline std::shared_ptr<Skeleton> makeAllJointTypes() {
   return s;
 }
 
+// A copy of `s` whose bones are moved off their joint axes: bone k's segment runs from
+// start_k = the node origin + a sideways step to end_k + another, the steps different per
+// bone and not parallel to the segment, as a fitted capsule's segment lies (lengths in m).
+inline std::shared_ptr<Skeleton> withOffsetSegments(const Skeleton& s) {
+  auto out = std::make_shared<Skeleton>();
+  out->name = s.name + "_offset";
+  for (const Node& n : s.nodes()) out->addNode(n);
+  out->coordinates() = s.coordinates();
+  for (std::size_t k = 0; k < s.bones().size(); ++k) {
+    Bone b = s.bones()[k];
+    const double f = static_cast<double>(k) + 1.0;
+    b.start = Eigen::Vector3d(0.03 * std::cos(f), -0.05 * std::sin(1.7 * f), 0.02 + 0.01 * f);
+    b.end += Eigen::Vector3d(-0.04 * std::sin(f), 0.06 * std::cos(0.9 * f), -0.015);
+    b.child = -1;  // the end is no longer the child's origin
+    out->addBone(b);
+  }
+  return out;
+}
+
 // The real model file when the model reader and the file are there, else the code-built copy.
 inline std::shared_ptr<const Skeleton> loadOrBuild(const std::string& relative_path,
                                                    std::shared_ptr<Skeleton> (*build)()) {

@@ -19,6 +19,7 @@ struct ModelArgs {
   std::vector<std::string> packages;
   std::vector<std::string> package_paths;
   double scale = 0.01;
+  bool bone_bound = false;
 };
 
 io::LoadOptions loadOptions(const std::vector<std::string>& packages, const std::vector<std::string>& paths, double scale) {
@@ -30,6 +31,7 @@ io::LoadOptions loadOptions(const std::vector<std::string>& packages, const std:
     o.packages.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   o.package_paths = paths;
+  o.package_hint = "--package NAME=DIR";
   if (!(std::isfinite(scale) && scale > 0)) throw InputError("", 0, "--scale", "a length scale > 0 (metres per BVH unit)");
   o.bvh_scale = scale;
   return o;
@@ -40,7 +42,9 @@ nlohmann::json limitJson(double v) { return std::isfinite(v) ? nlohmann::json(v)
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 
 void runModel(const ModelArgs& args) {
-  const Skeleton s = io::loadSkeleton(args.source, loadOptions(args.packages, args.package_paths, args.scale));
+  io::LoadOptions options = loadOptions(args.packages, args.package_paths, args.scale);
+  options.bone_bound = args.bone_bound;
+  const Skeleton s = io::loadSkeleton(args.source, options);
   const auto& nodes = s.nodes();
   if (args.json) {
     nlohmann::json j;
@@ -75,8 +79,9 @@ void runModel(const ModelArgs& args) {
       j["bones"].push_back({{"name", b.name},
                             {"node", nodes[static_cast<std::size_t>(b.node)].name},
                             {"child", b.child < 0 ? nlohmann::json(nullptr) : nlohmann::json(nodes[static_cast<std::size_t>(b.child)].name)},
+                            {"start", vec(b.start)},
                             {"end", vec(b.end)},
-                            {"length", b.end.norm()},
+                            {"length", (b.end - b.start).norm()},
                             {"surface_radius", b.surface_radius}});
     }
     std::cout << j.dump(2) << '\n';
@@ -118,13 +123,15 @@ void runModel(const ModelArgs& args) {
                 n.parent < 0 ? "-" : nodes[static_cast<std::size_t>(n.parent)].name.c_str(), offset,
                 std::string(toString(n.joint.type)).c_str(), detail.c_str());
   }
-  std::printf("\n%-24s %-24s %-24s %-10s %s\n", "bone", "from node", "to", "length", "surface radius");
+  std::printf("\n%-24s %-24s %-31s %-31s %-10s %s\n", "bone", "node", "from", "to", "length", "surface radius");
   for (const Bone& b : s.bones()) {
-    char to[64];
+    char from[64], to[64];
+    if (b.start == Eigen::Vector3d::Zero()) std::snprintf(from, sizeof from, "origin");
+    else std::snprintf(from, sizeof from, "(%.4g, %.4g, %.4g)", b.start.x(), b.start.y(), b.start.z());
     if (b.child >= 0) std::snprintf(to, sizeof to, "%s", nodes[static_cast<std::size_t>(b.child)].name.c_str());
     else std::snprintf(to, sizeof to, "(%.4g, %.4g, %.4g)", b.end.x(), b.end.y(), b.end.z());
-    std::printf("%-24s %-24s %-24s %-10.4g %.4g\n", b.name.c_str(), nodes[static_cast<std::size_t>(b.node)].name.c_str(), to,
-                b.end.norm(), b.surface_radius);
+    std::printf("%-24s %-24s %-31s %-31s %-10.4g %.4g\n", b.name.c_str(), nodes[static_cast<std::size_t>(b.node)].name.c_str(),
+                from, to, (b.end - b.start).norm(), b.surface_radius);
   }
 }
 
@@ -133,10 +140,14 @@ const bool registered = registerCommand(
       auto args = std::make_shared<ModelArgs>();
       sub.footer(
           "SOURCE: a model file (.yaml, format in models/README.md), a URDF (.urdf) or a BVH\n"
-          "capture (.bvh, its own skeleton: joints, End Sites as <joint>_end). Lengths in metres,\n"
+          "capture (.bvh, its own skeleton: joints, End Sites as <joint>_end). A URDF link's bone\n"
+          "is the minimum-volume capsule of its collision geometry (as `hriprox fit`); links\n"
+          "without geometry get none; a mesh that cannot be found is an error. Lengths in metres,\n"
           "angles in radians; limits of unlimited coordinates are omitted (null in JSON).");
       sub.add_option("source", args->source, "Model file, URDF or BVH")->required();
       sub.add_flag("--json", args->json, "Print JSON instead of a table");
+      sub.add_flag("--bone-bound", args->bone_bound,
+                   "URDF: capsules on the segment to the child link (the earlier radii) instead of fitted ones");
       sub.add_option("--package", args->packages, "URDF package:// location NAME=DIR (repeatable)");
       sub.add_option("--package-path", args->package_paths, "Directory holding URDF packages (repeatable)");
       sub.add_option("--scale", args->scale, "BVH length unit in metres (0.01: centimetres)")->capture_default_str();

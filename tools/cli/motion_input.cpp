@@ -60,6 +60,7 @@ io::LoadOptions loadOptions(const MotionArgs& args) {
     options.packages.emplace_back(p.substr(0, eq), p.substr(eq + 1));
   }
   options.package_paths = args.package_paths;
+  options.package_hint = "--package NAME=DIR";
   if (!(std::isfinite(args.scale) && args.scale > 0)) throw InputError("", 0, "--scale", "a length scale > 0 (metres per BVH unit)");
   options.bvh_scale = args.scale;
   return options;

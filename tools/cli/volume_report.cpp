@@ -53,12 +53,12 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
       throw InputError(options.robot, 0, "bones", "a bone named '" + std::string(link.bone) + "' (PA-10 link " +
                                                       std::string(link.table_name) + ")");
     const Bone& bone = robot.bones()[b];
-    r.model_capsule = {Eigen::Vector3d::Zero(), bone.end, bone.surface_radius};
+    r.model_capsule = {bone.start, bone.end, bone.surface_radius};
     const volumes::TriangleMesh mesh = io::readMesh(r.mesh_path);
     if (volumes::badEdgeCount(mesh) != 0)
       throw InputError(r.mesh_path, 0, "", "a closed, consistently oriented mesh (" +
                                                std::to_string(volumes::badEdgeCount(mesh)) + " bad edges)");
-    r.fit = volumes::analyseLink(mesh, Segment{Eigen::Vector3d::Zero(), bone.end}, fit_options);
+    r.fit = volumes::analyseLink(mesh, Segment{bone.start, bone.end}, fit_options);
     // assimp keeps coordinates in single precision (relative error 6e-8, < 2e-8 m here): pad the
     // fitted shapes so they also hold the vertices as written in the file.
     constexpr double kPad = 1e-7;

@@ -27,7 +27,8 @@ Eigen::Isometry3d jointMotion(const Joint& joint, const double* q);
 void forwardKinematics(const Skeleton& skeleton, std::span<const double> q,
                        const Eigen::Isometry3d& base, std::span<Eigen::Isometry3d> poses);
 
-// capsules[k] = bone k from its node's origin to its end point, radius = surface radius.
+// capsules[k] = bone k's segment (start, end in its node's frame) placed by its node's pose,
+// radius = surface radius.
 void boneCapsules(const Skeleton& skeleton, std::span<const Eigen::Isometry3d> poses,
                   std::span<Capsule> capsules);
 

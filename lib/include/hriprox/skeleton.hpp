@@ -1,6 +1,8 @@
 // Kinematic trees for humans and robots in the axis-position representation of the paper (§3):
 // each node's frame is its parent's frame times a fixed offset, a fixed rotation and the
-// joint's motion. Each bone is covered by one capsule from its node's origin to an end point.
+// joint's motion. Each bone is covered by one capsule whose segment is fixed in its node's
+// frame: by default from the node's origin to an end point (the next joint), or any segment
+// fitted to the link's geometry.
 #pragma once
 
 #include <Eigen/Core>
@@ -77,10 +79,13 @@ struct Coordinate {
 
 struct Bone {
   std::string name;
-  int node = 0;  // the capsule runs from this node's origin ...
+  int node = 0;  // the capsule's segment is fixed in this node's frame, from `start` ...
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // ... to this point in the node's frame (m)
-  int child = -1;              // node at the far end, -1 for a free end point
+  int child = -1;              // node whose origin `end` is (`to:` in model files), -1 otherwise
   double surface_radius = 0;   // radius covering the link's surface (m)
+  // The segment's start in the node's frame (m): the node's origin unless the capsule was
+  // fitted to the link's geometry. Last, so positional initialisation keeps its meaning.
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();
 };
 
 class Skeleton {

@@ -28,10 +28,10 @@ struct NodeVelocity {
   Eigen::Vector3d linear = Eigen::Vector3d::Zero();
 };
 
-// A bone's velocity: its end points' linear velocities, its angular velocity (world) and its
-// speed in the sense of the paper — the larger of its two end-point speeds.
+// A bone's velocity: its segment's end points' linear velocities, its angular velocity (world)
+// and its speed in the sense of the paper — the larger of its two end-point speeds.
 struct BoneVelocity {
-  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // at the bone's node origin
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // at the bone's start point
   Eigen::Vector3d end = Eigen::Vector3d::Zero();    // at the bone's end point
   Eigen::Vector3d angular = Eigen::Vector3d::Zero();
   double speed = 0.0;  // max(|start|, |end|), m/s
@@ -63,7 +63,9 @@ inline Eigen::Vector3d pointVelocity(const Eigen::Isometry3d& node_pose, const N
   return v.linear + v.angular.cross(point - node_pose.translation());
 }
 
-// Bone end velocities (eq. 12): v_end = v_node + ω_node × (R_node · end).
+// Bone end velocities (eq. 12) at both ends of its segment: v_start = v_node + ω_node ×
+// (R_node · start), v_end = v_node + ω_node × (R_node · end). A rigid body's point speed is
+// convex along a segment, so the faster end bounds every point of it (`speed`).
 void boneVelocities(const Skeleton& skeleton, std::span<const Eigen::Isometry3d> poses,
                     std::span<const NodeVelocity> node_velocities,
                     std::span<BoneVelocity> bone_velocities);

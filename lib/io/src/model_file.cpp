@@ -40,7 +40,8 @@ Skeleton loadSkeleton(const std::string& reference, const LoadOptions& options) 
       UrdfOptions urdf;
       urdf.packages = options.packages;
       urdf.package_paths = options.package_paths;
-      urdf.default_surface_radius = options.default_surface_radius;
+      urdf.package_hint = options.package_hint;
+      urdf.bone_bound = options.bone_bound;
       if (options.quiet) urdf.warn = [](const std::string&) {};
       return readUrdf(path, urdf);
     }

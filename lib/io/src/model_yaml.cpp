@@ -180,7 +180,7 @@ Skeleton parseModelYaml(const std::string& text, const std::string& source) {
     }
     for (const auto& [bn, bpath] : bone_nodes) {
       const yaml::Fields bf(bn, source, bpath, yaml::lineOf(bn));
-      bf.allowOnly({"name", "to", "end", "radius"});
+      bf.allowOnly({"name", "start", "to", "end", "radius"});
       PendingBone pending;
       pending.bone.node = index;
       pending.bone.name = bf.string("name", bone_nodes.size() == 1 ? node.name : "");
@@ -190,6 +190,7 @@ Skeleton parseModelYaml(const std::string& text, const std::string& source) {
       if (bf.has("to") == bf.has("end")) bf.fail(bpath, bf.line(), "exactly one of 'to' (a child node) or 'end' (a point)");
       if (bf.has("to")) pending.to = bf.string("to");
       else pending.bone.end = bf.vector3("end");
+      if (bf.has("start")) pending.bone.start = bf.vector3("start");
       pending.line = bf.has("to") ? bf.lineOfKey("to") : bf.line();
       pending.key = bpath;
       bones.push_back(std::move(pending));
@@ -221,11 +222,17 @@ void writeVector(std::ostream& out, const Eigen::Vector3d& v) {
   out << '[' << v.x() << ", " << v.y() << ", " << v.z() << ']';
 }
 
+void writeComment(std::ostream& out, const std::string& indent, const std::string& text) {
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) out << indent << "# " << line << '\n';
+}
+
 }  // namespace
 
-std::string writeModelYaml(const Skeleton& skel) {
+std::string writeModelYaml(const Skeleton& skel, const ModelComments& comments) {
   std::ostringstream out;
   out << std::setprecision(17);
+  writeComment(out, "", comments.header);
   out << "name: " << YAML::Node(skel.name) << "\nangle_unit: radian\nnodes:\n";
   for (std::size_t i = 0; i < skel.nodes().size(); ++i) {
     const Node& n = skel.nodes()[i];
@@ -277,7 +284,13 @@ std::string writeModelYaml(const Skeleton& skel) {
       if (b.node == static_cast<int>(i)) own.push_back(&b);
     if (!own.empty()) out << "    bones:\n";
     for (const Bone* b : own) {
+      if (const auto c = comments.bones.find(b->name); c != comments.bones.end()) writeComment(out, "      ", c->second);
       out << "      - name: " << YAML::Node(b->name) << '\n';
+      if (b->start != Eigen::Vector3d::Zero()) {
+        out << "        start: ";
+        writeVector(out, b->start);
+        out << '\n';
+      }
       if (b->child >= 0 && b->end == skel.nodes()[static_cast<std::size_t>(b->child)].offset) {
         out << "        to: " << YAML::Node(skel.nodes()[static_cast<std::size_t>(b->child)].name) << '\n';
       } else {

@@ -330,11 +330,25 @@ void readTracker(const Context& cx, const Fields& a, const Skeleton& skeleton, T
            "'motion_limits: FILE' beside 'radius: reachable' (the bounds it relies on, e.g. models/limits/human.yaml)");
 }
 
+// A URDF model's package:// locations: `packages: {NAME: DIR}`, directories relative to the
+// scenario file. A mesh that is still not found is an error naming it and this key.
+void readPackages(const Context& cx, const Fields& a, LoadOptions& lo) {
+  lo.package_hint = "the actor's packages: key (" + a.keyPath("packages") + ": {NAME: DIR} in " + cx.source + ")";
+  if (!a.has("packages")) return;
+  const YAML::Node map = a.raw("packages");
+  if (!map.IsMap()) a.fail(a.keyPath("packages"), lineOf(map), "a map of package names to directories");
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->second.IsScalar() || it->second.Scalar().empty())
+      a.fail(a.keyPath("packages") + "." + it->first.Scalar(), lineOf(it->second), "a directory");
+    lo.packages.emplace_back(it->first.Scalar(), cx.resolve(it->second.Scalar()));
+  }
+}
+
 ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index) {
   Fields probe = fieldsOf(cx, node, "actors[" + std::to_string(index) + "]");
   const std::string name = probe.string("name");
   Fields a = fieldsOf(cx, node, "actors." + name);
-  a.allowOnly({"name", "kind", "model", "base", "path", "motion", "tracker", "noise", "max_link_speed", "limits"});
+  a.allowOnly({"name", "kind", "model", "packages", "base", "path", "motion", "tracker", "noise", "max_link_speed", "limits"});
   ActorSpec spec;
   spec.name = name;
   const std::string kind = a.string("kind", "robot");
@@ -348,6 +362,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
   const std::string model = cx.resolve(a, "model");
   LoadOptions lo;
   lo.quiet = true;
+  readPackages(cx, a, lo);
   std::shared_ptr<const Skeleton> skeleton;
   try {
     skeleton = std::make_shared<const Skeleton>(loadSkeleton(model, lo));

@@ -36,14 +36,6 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
   return t;
 }
 
-// Geometry of a link for the radius fit: points (the hull's vertices or a fine conservative
-// polygon) and spheres (centre, radius), all in the link frame.
-struct LinkGeometry {
-  std::vector<Eigen::Vector3d> points;
-  std::vector<std::pair<Eigen::Vector3d, double>> spheres;
-  bool empty() const { return points.empty() && spheres.empty(); }
-};
-
 std::string resolveUri(const std::string& uri, const std::string& urdf_path, const UrdfOptions& options) {
   namespace fs = std::filesystem;
   const std::string package = "package://";
@@ -66,58 +58,101 @@ std::string resolveUri(const std::string& uri, const std::string& urdf_path, con
   return path;
 }
 
+// --- Link geometry for the capsule fit -------------------------------------------------------
+// Each collision element becomes balls in the link frame (see LinkFit::balls), a description
+// and, when known, its volume.
+
+struct LinkGeometry {
+  std::vector<Sphere> balls;
+  std::vector<std::string> sources;
+  double volume = 0;
+  bool volume_known = true;
+  bool empty() const { return balls.empty(); }
+};
+
+std::string describe(const char* what, const Eigen::Isometry3d& origin) {
+  std::ostringstream s;
+  s.precision(6);
+  s << what;
+  const Eigen::Vector3d t = origin.translation();
+  if (t != Eigen::Vector3d::Zero()) s << " at (" << t.x() << ", " << t.y() << ", " << t.z() << ")";
+  if (!origin.linear().isIdentity(0.0)) s << " rotated";
+  return s.str();
+}
+
 void addGeometry(const urdf::Geometry& g, const Eigen::Isometry3d& origin, LinkGeometry& out,
-                 const std::string& urdf_path, const UrdfOptions& options, const std::function<void(const std::string&)>& warn,
-                 const std::string& link) {
+                 const std::string& urdf_path, const UrdfOptions& options, const std::string& link, long line) {
+  constexpr double kPi = std::numbers::pi;
+  std::ostringstream what;
+  what.precision(6);
   switch (g.type) {
     case urdf::Geometry::SPHERE: {
       const auto& s = static_cast<const urdf::Sphere&>(g);
-      out.spheres.emplace_back(origin.translation(), s.radius);
+      out.balls.push_back({origin.translation(), s.radius});
+      out.volume += 4.0 / 3.0 * kPi * std::pow(s.radius, 3);
+      what << "sphere r " << s.radius;
       break;
     }
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g);
       for (int i = 0; i < 8; ++i)
-        out.points.push_back(origin * Eigen::Vector3d((i & 1 ? 0.5 : -0.5) * b.dim.x, (i & 2 ? 0.5 : -0.5) * b.dim.y,
-                                                      (i & 4 ? 0.5 : -0.5) * b.dim.z));
+        out.balls.push_back({origin * Eigen::Vector3d((i & 1 ? 0.5 : -0.5) * b.dim.x, (i & 2 ? 0.5 : -0.5) * b.dim.y,
+                                                      (i & 4 ? 0.5 : -0.5) * b.dim.z),
+                             0.0});
+      out.volume += b.dim.x * b.dim.y * b.dim.z;
+      what << "box " << b.dim.x << " " << b.dim.y << " " << b.dim.z;
       break;
     }
     case urdf::Geometry::CYLINDER: {
-      // The rims as a polygon circumscribing the circle: the distance to a segment is convex, so
-      // the polygon's corners bound it from above.
       const auto& c = static_cast<const urdf::Cylinder&>(g);
-      if (c.length < 0) {  // a capsule (see capsulesAsCylinders): two spheres bound its distance
-        for (double z : {0.5 * c.length, -0.5 * c.length})
-          out.spheres.emplace_back(origin * Eigen::Vector3d(0, 0, z), c.radius);
+      if (c.length < 0) {  // a capsule (see capsulesAsCylinders): its two end spheres, exactly
+        for (double z : {0.5 * c.length, -0.5 * c.length}) out.balls.push_back({origin * Eigen::Vector3d(0, 0, z), c.radius});
+        out.volume += kPi * c.radius * c.radius * (-c.length) + 4.0 / 3.0 * kPi * std::pow(c.radius, 3);
+        what << "capsule r " << c.radius << " l " << -c.length;
         break;
       }
+      // The rims as a polygon circumscribing the circle: a capsule holding its corners holds
+      // the cylinder (convexity).
       constexpr int kSides = 64;
-      const double r = c.radius / std::cos(std::numbers::pi / kSides);
+      const double r = c.radius / std::cos(kPi / kSides);
       for (int i = 0; i < kSides; ++i) {
-        const double a = 2 * std::numbers::pi * i / kSides;
+        const double a = 2 * kPi * i / kSides;
         for (double z : {-0.5 * c.length, 0.5 * c.length})
-          out.points.push_back(origin * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z));
+          out.balls.push_back({origin * Eigen::Vector3d(r * std::cos(a), r * std::sin(a), z), 0.0});
       }
+      out.volume += kPi * c.radius * c.radius * c.length;
+      what << "cylinder r " << c.radius << " l " << c.length;
       break;
     }
     case urdf::Geometry::MESH: {
       const auto& m = static_cast<const urdf::Mesh&>(g);
       const std::string path = resolveUri(m.filename, urdf_path, options);
-      if (path.empty()) {
-        warn(urdf_path + ": link '" + link + "': cannot resolve '" + m.filename +
-             "' (add a package directory); its geometry is ignored");
-        return;
+      const bool package = m.filename.rfind("package://", 0) == 0;
+      std::string hint;
+      if (package) {
+        const std::string rest = m.filename.substr(10);
+        hint = "; give the directory of package '" + rest.substr(0, rest.find('/')) + "' with " + options.package_hint;
       }
+      const std::string field = "link " + link + " mesh";
+      if (path.empty() || !std::filesystem::exists(path))
+        throw InputError(urdf_path, line, field,
+                         "a mesh file that exists, got '" + m.filename + "'" + (path.empty() ? "" : " (looked for " + path + ")") + hint);
+      volumes::TriangleMesh mesh;
       try {
-        const volumes::TriangleMesh mesh = readMesh(path);
-        const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-        for (const Eigen::Vector3d& v : mesh.vertices) out.points.push_back(origin * v.cwiseProduct(scale));
+        mesh = readMesh(path);
       } catch (const InputError& e) {
-        warn(urdf_path + ": link '" + link + "': " + e.what() + "; its geometry is ignored");
+        throw InputError(urdf_path, line, field, "a readable mesh, got '" + m.filename + "': " + e.what() + hint);
       }
+      const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
+      for (const Eigen::Vector3d& v : volumes::uniqueVertices(mesh)) out.balls.push_back({origin * v.cwiseProduct(scale), 0.0});
+      if (volumes::badEdgeCount(mesh) == 0) out.volume += std::fabs(volumes::signedVolume(mesh) * scale.prod());
+      else out.volume_known = false;
+      what << path;
+      if (scale != Eigen::Vector3d::Ones()) what << " scaled (" << scale.x() << ", " << scale.y() << ", " << scale.z() << ")";
       break;
     }
   }
+  out.sources.push_back(g.type == urdf::Geometry::MESH ? what.str() : describe(what.str().c_str(), origin));
 }
 
 double segmentDistance(const Eigen::Vector3d& p, const Eigen::Vector3d& b) {
@@ -140,9 +175,48 @@ std::vector<int> mainChildren(const Skeleton& skel) {
   return best_child;
 }
 
+// The earlier bone-bound capsule (UrdfOptions::bone_bound): the segment from the link origin
+// to its child's origin (a leaf: to the geometry's farthest point), least radius around it.
+Bone boneBoundBone(const Skeleton& skel, int node, int child, const LinkGeometry& geometry) {
+  Bone bone;
+  bone.node = node;
+  if (child >= 0) {
+    bone.child = child;
+    bone.end = skel.nodes()[static_cast<std::size_t>(child)].offset;
+  } else {
+    double far = 0;
+    for (const Sphere& b : geometry.balls)
+      if (b.center.norm() > far) far = b.center.norm(), bone.end = b.center;
+  }
+  double r = 0;
+  for (const Sphere& b : geometry.balls) r = std::max(r, segmentDistance(b.center, bone.end) + b.radius);
+  bone.surface_radius = r;
+  return bone;
+}
+
+// The minimum-volume capsule of the geometry, its axis free in the link frame. Links with the
+// same geometry in their own frame (a robot's repeated parts, both fingers of a gripper) are
+// fitted once: `cache` maps the balls' coordinates to their capsule.
+using FitCache = std::map<std::vector<double>, Capsule>;
+Bone fittedBone(int node, const LinkGeometry& geometry, const volumes::CapsuleFitOptions& fit, FitCache& cache) {
+  std::vector<double> key;
+  key.reserve(4 * geometry.balls.size());
+  for (const Sphere& b : geometry.balls) key.insert(key.end(), {b.center.x(), b.center.y(), b.center.z(), b.radius});
+  auto at = cache.find(key);
+  if (at == cache.end())
+    at = cache.emplace(std::move(key), volumes::fitMinimumCapsule(std::span<const Sphere>(geometry.balls), fit)).first;
+  const Capsule& c = at->second;
+  Bone bone;
+  bone.node = node;
+  bone.start = c.a;
+  bone.end = c.b;
+  bone.surface_radius = c.radius;
+  return bone;
+}
+
 }  // namespace
 
-Skeleton parseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+UrdfRobot parseUrdfRobot(const std::string& xml, const std::string& source, const UrdfOptions& options) {
   const std::function<void(const std::string&)> warn =
       options.warn ? options.warn : [](const std::string& m) { std::cerr << "warning: " << m << '\n'; };
   // Nesting and joint-tree checks, and each element's line, in one pass before urdfdom.
@@ -171,7 +245,8 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
     throw InputError(source, lineOfElement("robot", model->getName()), "robot",
                      "a URDF with at least one joint (this robot has one link and no joints)");
 
-  Skeleton skel;
+  UrdfRobot robot;
+  Skeleton& skel = robot.skeleton;
   skel.name = model->getName();
   // Depth-first from the root; children in file order (urdfdom keeps them in name order).
   std::vector<urdf::LinkConstSharedPtr> order;
@@ -249,62 +324,52 @@ Skeleton parseUrdf(const std::string& xml, const std::string& source, const Urdf
     }
   }
 
-  // One bone per link: to the child with the most descendants (the arm goes on, a gripper's
-  // finger does not), or along the geometry for a leaf.
+  // One bone per link with geometry: fitted to it, or bone-bound (to the child with the most
+  // descendants, as the arm goes on and a gripper's finger does not; a leaf along its geometry).
   const std::size_t count = skel.nodes().size();
   const std::vector<int> main_child = mainChildren(skel);
+  FitCache fits;
   for (std::size_t i = 0; i < count; ++i) {
     const auto& link = order[i];
+    const long line = link_line[link->name];
     LinkGeometry geometry;
     for (const auto& c : link->collision_array)
-      if (c && c->geometry) addGeometry(*c->geometry, toIsometry(c->origin), geometry, source, options, warn, link->name);
-    if (geometry.empty() && !link->collision_array.empty())
-      warn(source + ": link '" + link->name + "': no usable collision geometry");
+      if (c && c->geometry) addGeometry(*c->geometry, toIsometry(c->origin), geometry, source, options, link->name, line);
     if (geometry.empty())
       for (const auto& v : link->visual_array)
-        if (v && v->geometry) addGeometry(*v->geometry, toIsometry(v->origin), geometry, source, options, warn, link->name);
-    Bone bone;
-    bone.name = link->name;
-    bone.node = static_cast<int>(i);
-    const int child = main_child[i];
-    if (child >= 0) {
-      bone.child = child;
-      bone.end = skel.nodes()[static_cast<std::size_t>(child)].offset;
-    } else {
-      // Leaf: to the geometry's point farthest from the origin.
-      double far = 0;
-      for (const auto& p : geometry.points)
-        if (p.norm() > far) far = p.norm(), bone.end = p;
-      for (const auto& [c, r] : geometry.spheres)
-        if (c.norm() > far) far = c.norm(), bone.end = c;
-    }
+        if (v && v->geometry) addGeometry(*v->geometry, toIsometry(v->origin), geometry, source, options, link->name, line);
     if (geometry.empty()) {
-      if (link->collision_array.empty() && link->visual_array.empty() && child < 0 && skel.nodes()[i].parent >= 0) {
-        // A frame without geometry at the end of the tree (a tool centre point): no volume.
-        bone.surface_radius = 0;
-      } else {
-        std::ostringstream radius;
-        radius << options.default_surface_radius;
-        warn(source + ": link '" + link->name + "' has no geometry; surface radius set to the default " + radius.str() + " m");
-        bone.surface_radius = options.default_surface_radius;
-      }
-    } else {
-      double r = 0;
-      for (const auto& p : geometry.points) r = std::max(r, segmentDistance(p, bone.end));
-      for (const auto& [c, radius] : geometry.spheres) r = std::max(r, segmentDistance(c, bone.end) + radius);
-      bone.surface_radius = r;
+      robot.without_geometry.push_back(link->name);
+      warn(source + ": link '" + link->name + "' has no geometry: no bone");
+      continue;
     }
+    Bone bone = options.bone_bound ? boneBoundBone(skel, static_cast<int>(i), main_child[i], geometry)
+                                   : fittedBone(static_cast<int>(i), geometry, options.fit, fits);
+    bone.name = link->name;
     skel.addBone(bone);
+    LinkFit fit;
+    fit.link = link->name;
+    fit.geometry = geometry.sources;
+    fit.balls = std::move(geometry.balls);
+    if (geometry.volume_known && fit.geometry.size() == 1) fit.geometry_volume = geometry.volume;
+    fit.capsule = {bone.start, bone.end, bone.surface_radius};
+    robot.links.push_back(std::move(fit));
   }
-  return skel;
+  return robot;
 }
 
-Skeleton readUrdf(const std::string& path, const UrdfOptions& options) {
+Skeleton parseUrdf(const std::string& xml, const std::string& source, const UrdfOptions& options) {
+  return parseUrdfRobot(xml, source, options).skeleton;
+}
+
+UrdfRobot readUrdfRobot(const std::string& path, const UrdfOptions& options) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "", "a readable URDF file");
   std::ostringstream text;
   text << in.rdbuf();
-  return parseUrdf(text.str(), path, options);
+  return parseUrdfRobot(text.str(), path, options);
 }
+
+Skeleton readUrdf(const std::string& path, const UrdfOptions& options) { return readUrdfRobot(path, options).skeleton; }
 
 }  // namespace hriprox::io

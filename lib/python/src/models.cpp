@@ -36,7 +36,7 @@ py::array_t<double> points(std::size_t n, const std::function<Eigen::Vector3d(st
 }
 
 io::LoadOptions loadOptions(py::handle packages, const std::vector<std::string>& package_paths, double bvh_scale,
-                            double default_surface_radius, bool quiet) {
+                            double default_surface_radius, bool bone_bound, bool quiet) {
   io::LoadOptions o;
   if (!packages.is_none()) {
     if (py::isinstance<py::dict>(packages)) {
@@ -49,6 +49,8 @@ io::LoadOptions loadOptions(py::handle packages, const std::vector<std::string>&
   o.package_paths = package_paths;
   o.bvh_scale = bvh_scale;
   o.default_surface_radius = default_surface_radius;
+  o.bone_bound = bone_bound;
+  o.package_hint = "packages={name: directory}";
   o.quiet = quiet;
   return o;
 }
@@ -152,6 +154,10 @@ void bindModels(py::module_& m) {
                              [](const Skeleton& s) {
                                return perItem<int>(s.bones().size(), [&](std::size_t i) { return s.bones()[i].child; });
                              }, "node at each bone's far end, -1 for a free end point")
+      .def_property_readonly("bone_starts",
+                             [](const Skeleton& s) {
+                               return points(s.bones().size(), [&](std::size_t i) { return s.bones()[i].start; });
+                             }, "each bone's segment start in its node's frame (m), shape (bones, 3); the origin unless the bone has its own start")
       .def_property_readonly("bone_ends",
                              [](const Skeleton& s) {
                                return points(s.bones().size(), [&](std::size_t i) { return s.bones()[i].end; });
@@ -171,17 +177,21 @@ void bindModels(py::module_& m) {
   m.def(
       "load_skeleton",
       [](const std::string& path, py::handle packages, const std::vector<std::string>& package_paths, double bvh_scale,
-         double default_surface_radius, bool quiet) {
-        const io::LoadOptions o = loadOptions(packages, package_paths, bvh_scale, default_surface_radius, quiet);
+         double default_surface_radius, bool bone_bound, bool quiet) {
+        const io::LoadOptions o = loadOptions(packages, package_paths, bvh_scale, default_surface_radius, bone_bound, quiet);
         py::gil_scoped_release release;
         return std::make_shared<Skeleton>(io::loadSkeleton(path, o));
       },
       py::arg("path"), py::kw_only(), py::arg("packages") = py::none(), py::arg("package_paths") = std::vector<std::string>{},
-      py::arg("bvh_scale") = 0.01, py::arg("default_surface_radius") = 0.05, py::arg("quiet") = true,
+      py::arg("bvh_scale") = 0.01, py::arg("default_surface_radius") = 0.05, py::arg("bone_bound") = false,
+      py::arg("quiet") = true,
       R"(The skeleton of a model file (.yaml/.yml), a URDF (.urdf) or a BVH capture (.bvh), by
 extension. packages: {name: directory} (or [(name, directory)]) for URDF package:// URIs;
 package_paths: directories holding packages; bvh_scale: BVH length unit in metres;
-default_surface_radius (m): bones without geometry. Bad files raise InputError with the file,
+default_surface_radius (m): BVH bones (no geometry); bone_bound: a URDF link's capsule runs
+from its origin to its child's (the earlier radii) instead of the minimum-volume capsule fitted
+to its geometry; a URDF link without geometry gets no bone, and a mesh that cannot be found
+raises InputError. Bad files raise InputError with the file,
 line and field. Thread-safe.)");
 
   m.def(

@@ -16,7 +16,7 @@ LinkVolumes analyseLink(const TriangleMesh& mesh, const Segment& bone, const Lin
   out.ssl = fitCapsuleOnLine(points, bone.a, bone.direction());
   out.ssl_bone = {bone.a, bone.b, 0.0};
   out.ssl_bone.radius = farthestFromSegment(points, out.ssl_bone);
-  out.ssl_free = options.free_axis ? fitCapsuleFree(points, bone) : out.ssl;
+  out.ssl_free = options.free_axis ? fitMinimumCapsule(points) : out.ssl;
   if (volume(out.ssl) < volume(out.ssl_free)) out.ssl_free = out.ssl;  // free includes the bone axis
   out.sphere = minimalEnclosingSphere(points);
   for (int k : options.sphere_counts) {

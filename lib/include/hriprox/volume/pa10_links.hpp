@@ -33,4 +33,19 @@ inline constexpr std::array<Pa10Link, 8> kPa10Links{{
     {"W2", "W2", "J7.stl", std::nullopt},
 }};
 
+// Parts that move on a link and belong to its bone: the gripper's fingers on W2 (PA10.body
+// HAND_L and HAND_R: prismatic along y, jointRange ±0.03 m, translation 0, so their meshes are
+// in W2's frame at q = 0).
+struct Pa10MovingPart {
+  std::string_view bone;
+  std::string_view mesh;
+  std::array<double, 3> axis;  // travel direction in the bone's node frame
+  double lower, upper;         // m
+};
+
+inline constexpr std::array<Pa10MovingPart, 2> kPa10MovingParts{{
+    {"W2", "HAND_L.stl", {0, 1, 0}, -0.03, 0.03},
+    {"W2", "HAND_R.stl", {0, 1, 0}, -0.03, 0.03},
+}};
+
 }  // namespace hriprox::volumes

@@ -16,7 +16,11 @@ struct LoadOptions {
   std::vector<std::pair<std::string, std::string>> packages;
   std::vector<std::string> package_paths;
   double bvh_scale = 0.01;               // BVH length unit in metres (0.01: centimetres)
-  double default_surface_radius = 0.05;  // bones without geometry (URDF, BVH), metres
+  double default_surface_radius = 0.05;  // BVH bones (no geometry), metres
+  // URDF: how the caller lets a user give a package's directory (named by the error on a mesh
+  // that cannot be found), and bone-bound capsules instead of fitted ones (see UrdfOptions).
+  std::string package_hint = "LoadOptions::packages";
+  bool bone_bound = false;
   bool quiet = false;                    // no warnings on standard error
 };
 

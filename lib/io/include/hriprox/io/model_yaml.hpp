@@ -2,6 +2,7 @@
 // offsets, fixed rotations, joints, limits and one bone (capsule) per node.
 #pragma once
 
+#include <map>
 #include <string>
 
 #include "hriprox/skeleton.hpp"
@@ -14,8 +15,15 @@ Skeleton readModelYaml(const std::string& path);
 // The same from text; `source` names it in messages.
 Skeleton parseModelYaml(const std::string& text, const std::string& source);
 
+// Comments a written model file carries (each line prefixed with "# "): a header above the
+// model and, per bone name, lines above that bone's entry.
+struct ModelComments {
+  std::string header;
+  std::map<std::string, std::string> bones;
+};
+
 // Writes a skeleton in the model file format (angles in radians), so that any source (URDF,
 // BVH) can be turned into an editable model file; parseModelYaml reads it back unchanged.
-std::string writeModelYaml(const Skeleton& skeleton);
+std::string writeModelYaml(const Skeleton& skeleton, const ModelComments& comments = {});
 
 }  // namespace hriprox::io
