@@ -2,6 +2,7 @@
 // pa10_link_volumes.csv, and every fitted bounding volume holds every vertex.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -9,6 +10,8 @@
 
 #include "hriprox/error.hpp"
 #include "hriprox/io/mesh.hpp"
+#include "hriprox/io/model_yaml.hpp"
+#include "hriprox/volume/enclosing_sphere.hpp"
 #include "hriprox/volume/capsule_fit.hpp"
 #include "hriprox/volume/link_volumes.hpp"
 #include "hriprox/volume/pa10_links.hpp"
@@ -82,6 +85,46 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
     EXPECT_GT(volume(fit.ssl), fit.real.volume);
     EXPECT_GT(fit.coverings.at(0).volume.upper, fit.real.volume);
   }
+}
+
+// The bones of models/robots/pa10_fitted.yaml are fitted to these meshes (`hriprox fit`): each
+// holds every vertex of its link (W2 also the fingers at both ends and the middle of their
+// travel), is within 1 % of the smallest capsule a dense search of 2000 directions finds (in
+// practice below it: the search polishes only the axis point), and is smaller than the link's
+// enclosing sphere (the bone-bound S1 was not: 16 415 against 15 733 cm³).
+TEST(Pa10Meshes, ShippedBonesAreFittedCapsulesHoldingEveryVertex) {
+  HRIPROX_DATA_OR_SKIP(derived, "pa10-derived");
+  const Skeleton robot = io::readModelYaml(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10_fitted.yaml");
+  const std::string dir = derived + "/choreonoid_stl/";
+  double total = 0;
+  for (const auto& link : volumes::kPa10Links) {
+    SCOPED_TRACE(std::string(link.table_name));
+    const int k = robot.findBone(link.bone);
+    ASSERT_GE(k, 0);
+    const Bone& b = robot.bones()[static_cast<std::size_t>(k)];
+    const Capsule c{b.start, b.end, b.surface_radius};
+    std::vector<Eigen::Vector3d> points = volumes::uniqueVertices(io::readMesh(dir + std::string(link.mesh)));
+    const std::size_t own = points.size();
+    for (const auto& part : volumes::kPa10MovingParts) {
+      if (part.bone != link.bone) continue;
+      const Eigen::Vector3d axis(part.axis[0], part.axis[1], part.axis[2]);
+      for (const Eigen::Vector3d& v : volumes::uniqueVertices(io::readMesh(dir + std::string(part.mesh))))
+        for (const double q : {part.lower, 0.0, part.upper}) points.push_back(v + q * axis);
+    }
+    EXPECT_LE(volumes::farthestFromSegment(points, c), c.radius);
+    const std::vector<Sphere> balls = volumes::asBalls(points);
+    const Capsule dense = volumes::denseDirectionSearch(balls, 2000, 8);
+    const double sphere = volume(volumes::minimalEnclosingSphere(points));
+    std::printf("%-4s %zu+%zu vertices: fitted %8.1f cm^3, dense search %8.1f cm^3 (%+.2f %%), enclosing sphere %8.1f cm^3\n",
+                std::string(link.table_name).c_str(), own, points.size() - own, volume(c) * 1e6, volume(dense) * 1e6,
+                100.0 * (volume(c) / volume(dense) - 1.0), sphere * 1e6);
+    EXPECT_LE(volume(c), 1.01 * volume(dense));
+    EXPECT_LT(volume(c), sphere);
+    if (link.paper) total += volume(c);
+  }
+  // Base…W1 as shipped (rounded ends, radius rounded up): the figure the README states.
+  std::printf("Base..W1: fitted %.0f cm^3\n", total * 1e6);
+  EXPECT_NEAR(total * 1e6, 59941, 1);
 }
 
 TEST(Pa10Meshes, UnreadableFileIsAnInputError) {

@@ -65,6 +65,16 @@ TEST(VolumesCli, JsonShapesHoldEveryVertex) {
     EXPECT_NEAR(l.at("ratio_pct").get<double>(), 100.0 * (sph - ssl_cm3) / sph, 1e-9);
     EXPECT_LE(l.at("real_cm3").get<double>(), l.at("real_sum_cm3").get<double>() + 1e-9);
     EXPECT_GT(ssl_cm3, l["real_cm3"].get<double>());
+    // The fitted SSL (models/robots/pa10_fitted.yaml) holds every vertex of its link, and on the
+    // links of Table 1 it is below the enclosing sphere and at most the bone-bound SSL (+ the
+    // fitted model's 1e-5 m rounding).
+    const Capsule fitted{vec(l["ssl_fitted"]["a"]), vec(l["ssl_fitted"]["b"]), l["ssl_fitted"]["r"].get<double>()};
+    EXPECT_LE(volumes::farthestFromSegment(points, fitted), fitted.radius);
+    EXPECT_NEAR(l.at("ssl_fitted_cm3").get<double>(), volume(fitted) * 1e6, 1e-6);
+    if (names[i] != "W2") {  // W2's bone also holds the fingers
+      EXPECT_LT(volume(fitted) * 1e6, sph);
+      EXPECT_LE(volume(fitted) * 1e6, ssl_cm3 * 1.001);
+    }
   }
 }
 

@@ -4,6 +4,7 @@
 // every representation, including the sphere sets of the Bullet backends.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -20,6 +21,7 @@ namespace {
 struct VolumesArgs {
   std::string robot;
   std::string meshes;
+  std::string fitted;
   std::string json;
 };
 
@@ -40,44 +42,52 @@ void runVolumes(const VolumesArgs& args) {
   RobotVolumeOptions options;
   options.robot = args.robot.empty() ? defaultRobotModel() : args.robot;
   options.meshes = args.meshes.empty() ? defaultMeshDir() : args.meshes;
+  options.fitted = args.fitted == "none" ? "" : args.fitted.empty() ? defaultFittedRobotModel() : args.fitted;
   const std::vector<RobotLinkReport> links = analysePa10(options);
   const bool have_sets = !links.empty() && !links[0].sphere_sets.empty();
 
   std::ostringstream t1, t2;
-  t1 << "Table 1 on the PA-10 meshes (cm³; ratio = (sphere − SSL)/sphere; paper = Corrales et al.).\n"
-     << "SSL: segment on the bone axis, ends and radius optimised; SSL bone ends: segment = the bone\n"
-     << "(the paper's definition), least radius.\n\n"
-     << "| link | mesh | real (union) | ± | real (sum) | paper real | SSL | SSL bone ends | paper SSL | sphere | paper sphere | ratio % | paper ratio % |\n"
-     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  t1 << "Table 1 on the PA-10 meshes (cm³; ratio = (sphere − SSL bone-bound)/sphere; paper = Corrales et al.).\n"
+     << "SSL: the bone of the fitted model (" << (options.fitted.empty() ? std::string("none") : std::filesystem::path(options.fitted).filename().string())
+     << ", the minimum-volume capsule of the link's mesh, axis free);\n"
+     << "SSL bone-bound: segment on the bone axis of the robot model, ends and radius optimised;\n"
+     << "SSL bone ends: segment = that bone (the paper's definition), least radius.\n\n"
+     << "| link | mesh | real (union) | ± | real (sum) | paper real | SSL | SSL/real | paper SSL | paper SSL/real | SSL bone-bound | SSL bone ends | sphere | paper sphere | ratio % | paper ratio % |\n"
+     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   t2 << "Waste = bounding − real (cm³). SSL: tightest on the bone axis / with a free axis; sphere:\n"
      << "minimal enclosing; kN: N spheres fitted to the mesh; model SSL: the bone with the surface\n"
      << "radius of the robot model (what the backends use); bullet*: the spheres the Bullet backends\n"
      << "put on the model SSL (union volume)\n\n"
-     << "| link | real | SSL | SSL bone ends | SSL free | sphere | k2 | k3 | k4 | model SSL |"
-     << (have_sets ? " bullet | bullet_1886 | bullet_2380 |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|"
+     << "| link | real | SSL (fitted) | SSL | SSL bone ends | SSL free | sphere | k2 | k3 | k4 | model SSL |"
+     << (have_sets ? " bullet | bullet_1886 | bullet_2380 |" : "") << "\n|---|---|---|---|---|---|---|---|---|---|---|"
      << (have_sets ? "---|---|---|" : "") << "\n";
 
   nlohmann::json jlinks = nlohmann::json::array();
   struct Totals {
-    double real = 0, sum = 0, ssl = 0, ssl_bone = 0, ssl_free = 0, sphere = 0, model = 0;
+    double real = 0, sum = 0, ssl = 0, ssl_bone = 0, ssl_fitted = 0, ssl_free = 0, sphere = 0, model = 0;
     std::map<int, double> k;
     std::map<std::string, double> sets;
-    double paper_real = 0, paper_ssl = 0, ratio_sum = 0, paper_ratio_sum = 0, paper_sphere = 0, our_real_7 = 0, our_ssl_7 = 0, our_sphere_7 = 0;
+    double paper_real = 0, paper_ssl = 0, ratio_sum = 0, paper_ratio_sum = 0, paper_sphere = 0, our_real_7 = 0, our_ssl_7 = 0,
+           our_sphere_7 = 0, our_fitted_7 = 0;
   } tot;
   for (const RobotLinkReport& r : links) {
     const auto& f = r.fit;
     const double real = cm3(f.real.volume), ssl = cm3(volume(f.ssl)), sph = cm3(volume(f.sphere));
     const double ssl_free = cm3(volume(f.ssl_free)), model = cm3(volume(r.model_capsule));
     const double ssl_bone = cm3(volume(f.ssl_bone));
+    const bool have_fitted = !options.fitted.empty();
+    const double ssl_fitted = have_fitted ? cm3(volume(r.fitted_capsule)) : std::nan("");
     const double ratio = 100.0 * (sph - ssl) / sph;
     const auto& p = r.link.paper;
     t1 << "| " << r.link.table_name << " | " << r.link.mesh << " | " << num(real) << " | "
        << num(cm3(f.real.error_estimate)) << " | " << num(cm3(f.real.signed_sum)) << " | "
-       << (p ? num(p->real_cm3) : "–") << " | " << num(ssl) << " | " << num(ssl_bone) << " | "
-       << (p ? num(p->ssl_cm3) : "–") << " | "
+       << (p ? num(p->real_cm3) : "–") << " | " << (have_fitted ? num(ssl_fitted) : "–") << " | "
+       << (have_fitted ? num(ssl_fitted / real, 2) : "–") << " | " << (p ? num(p->ssl_cm3) : "–") << " | "
+       << (p ? num(p->ssl_cm3 / p->real_cm3, 2) : "–") << " | " << num(ssl) << " | " << num(ssl_bone) << " | "
        << num(sph) << " | " << (p ? num(p->sphere_cm3) : "–") << " | " << num(ratio, 2) << " | "
        << (p ? num(p->ratio_pct, 2) : "–") << " |\n";
-    t2 << "| " << r.link.table_name << " | " << num(real) << " | " << num(ssl - real) << " | "
+    t2 << "| " << r.link.table_name << " | " << num(real) << " | " << (have_fitted ? num(ssl_fitted - real) : "–") << " | "
+       << num(ssl - real) << " | "
        << num(ssl_bone - real) << " | " << num(ssl_free - real) << " | " << num(sph - real);
     nlohmann::json jcov = nlohmann::json::array();
     for (const auto& c : f.coverings) {
@@ -102,6 +112,7 @@ void runVolumes(const VolumesArgs& args) {
     tot.ssl += ssl - real;
     tot.ssl_free += ssl_free - real;
     tot.ssl_bone += ssl_bone - real;
+    if (have_fitted) tot.ssl_fitted += ssl_fitted - real;
     tot.sphere += sph - real;
     tot.model += model - real;
     if (p) {
@@ -113,6 +124,7 @@ void runVolumes(const VolumesArgs& args) {
       tot.paper_ratio_sum += p->ratio_pct;
       tot.our_ssl_7 += ssl - real;
       tot.our_sphere_7 += sph - real;
+      if (have_fitted) tot.our_fitted_7 += ssl_fitted - real;
     }
     nlohmann::json j = {
         {"link", r.link.table_name},
@@ -128,6 +140,8 @@ void runVolumes(const VolumesArgs& args) {
         {"ssl_free", capsuleJson(f.ssl_free)},
         {"ssl_bone", capsuleJson(f.ssl_bone)},
         {"model_ssl", capsuleJson(r.model_capsule)},
+        {"ssl_fitted", have_fitted ? capsuleJson(r.fitted_capsule) : nlohmann::json(nullptr)},
+        {"ssl_fitted_cm3", have_fitted ? nlohmann::json(ssl_fitted) : nlohmann::json(nullptr)},
         {"coverings", jcov},
         {"sphere_sets", jsets},
         {"waste_cm3", {{"ssl", ssl - real}, {"ssl_free", ssl_free - real}, {"ssl_bone", ssl_bone - real}, {"sphere", sph - real},
@@ -138,7 +152,7 @@ void runVolumes(const VolumesArgs& args) {
     };
     jlinks.push_back(j);
   }
-  t2 << "| total | " << num(tot.real) << " | " << num(tot.ssl) << " | " << num(tot.ssl_bone) << " | "
+  t2 << "| total | " << num(tot.real) << " | " << (options.fitted.empty() ? "–" : num(tot.ssl_fitted)) << " | " << num(tot.ssl) << " | " << num(tot.ssl_bone) << " | "
      << num(tot.ssl_free) << " | "
      << num(tot.sphere);
   for (const auto& [k, v] : tot.k) t2 << " | " << num(v);
@@ -146,8 +160,8 @@ void runVolumes(const VolumesArgs& args) {
   for (const auto& [name, v] : tot.sets) t2 << " " << num(v) << " |";
   t2 << "\n";
   // The paper's "on average 64 %" (its §5) is the mean of the ratio column over Base…W1.
-  t2 << "\nBase…W1 (the links of Table 1): SSL waste " << num(tot.our_ssl_7) << " cm³ (paper "
-     << num(tot.paper_ssl) << "), sphere waste " << num(tot.our_sphere_7) << " cm³ (paper " << num(tot.paper_sphere)
+  t2 << "\nBase…W1 (the links of Table 1): SSL waste fitted " << (options.fitted.empty() ? "–" : num(tot.our_fitted_7))
+     << " cm³, bone-bound " << num(tot.our_ssl_7) << " cm³ (paper " << num(tot.paper_ssl) << "), sphere waste " << num(tot.our_sphere_7) << " cm³ (paper " << num(tot.paper_sphere)
      << "); mean ratio (sphere − SSL)/sphere " << num(tot.ratio_sum / 7.0, 2) << " % (paper "
      << num(tot.paper_ratio_sum / 7.0, 2) << " %).\n";
   std::cout << t1.str() << "\n" << t2.str();
@@ -155,6 +169,8 @@ void runVolumes(const VolumesArgs& args) {
   if (!args.json.empty()) {
     nlohmann::json totals = {{"real_cm3", tot.real},      {"real_sum_cm3", tot.sum},
                              {"waste_ssl_cm3", tot.ssl},  {"waste_ssl_free_cm3", tot.ssl_free}, {"waste_ssl_bone_cm3", tot.ssl_bone},
+                             {"waste_ssl_fitted_cm3", tot.ssl_fitted}, {"waste_ssl_fitted_table1_links_cm3", tot.our_fitted_7},
+                             {"waste_ssl_table1_links_cm3", tot.our_ssl_7},
                              {"waste_sphere_cm3", tot.sphere}, {"waste_model_ssl_cm3", tot.model},
                              {"paper_waste_ssl_cm3", tot.paper_ssl}, {"paper_waste_sphere_cm3", tot.paper_sphere},
                              {"mean_ratio_pct_table1_links", tot.ratio_sum / 7.0},
@@ -177,11 +193,15 @@ const bool registered = registerCommand(
       sub.footer(
           "Real volume: union of the mesh's shells (winding number along vertical lines; '±' is\n"
           "3 standard errors over shifted grids), and the plain signed-tetrahedron sum. SSL: the\n"
-          "least-volume capsule whose segment lies on the bone axis of the robot model and holds\n"
-          "every vertex; SSL bone ends: the segment is the bone. Sphere: the minimal enclosing\n"
+          "bone of the fitted model (--fitted, default models/robots/pa10_fitted.yaml: `hriprox fit`\n"
+          "on these meshes). SSL bone-bound: the least-volume capsule whose segment lies on the bone\n"
+          "axis of the robot model (pa10.yaml: origin to next joint) and holds every vertex (the\n"
+          "ratio column uses it); SSL bone ends: the segment is the bone. Sphere: the minimal enclosing\n"
           "sphere (Welzl). With --json the fitted shapes are written in each mesh file's frame\n"
           "(metres), so that anyone can check that every vertex is inside.");
       sub.add_option("--robot", args->robot, "Robot model whose bones give the axes (default: models/robots/pa10.yaml)");
+      sub.add_option("--fitted", args->fitted,
+                     "Model with the fitted bones (default: models/robots/pa10_fitted.yaml; 'none': no fitted column)");
       sub.add_option("--meshes", args->meshes,
                      "Directory with BASE.stl, J1.stl … J7.stl (default: ../shared/data/pa10-derived/choreonoid_stl)");
       sub.add_option("--json", args->json, "Also write the numbers and shapes to this JSON file");

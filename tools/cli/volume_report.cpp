@@ -1,6 +1,7 @@
 #include "volume_report.hpp"
 
 #include <filesystem>
+#include <optional>
 
 #include "command.hpp"
 #include "hriprox/error.hpp"
@@ -15,6 +16,7 @@
 namespace hriprox::cli {
 
 std::string defaultRobotModel() { return sourceDir() + "/models/robots/pa10.yaml"; }
+std::string defaultFittedRobotModel() { return sourceDir() + "/models/robots/pa10_fitted.yaml"; }
 std::string defaultMeshDir() {
   const char* const meshes = "pa10-derived/choreonoid_stl";
   return io::findDataFile(meshes).value_or(meshes);
@@ -24,6 +26,8 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
   io::LoadOptions load;
   load.quiet = true;
   const Skeleton robot = io::loadSkeleton(options.robot, load);
+  const std::optional<Skeleton> fitted =
+      options.fitted.empty() ? std::nullopt : std::optional<Skeleton>(io::loadSkeleton(options.fitted, load));
   std::vector<std::string> bone_names;
   for (const Bone& b : robot.bones()) bone_names.push_back(b.name);
 
@@ -54,6 +58,14 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
                                                       std::string(link.table_name) + ")");
     const Bone& bone = robot.bones()[b];
     r.model_capsule = {bone.start, bone.end, bone.surface_radius};
+    if (fitted) {
+      const int fb = fitted->findBone(link.bone);
+      if (fb < 0)
+        throw InputError(options.fitted, 0, "bones", "a bone named '" + std::string(link.bone) + "' (PA-10 link " +
+                                                         std::string(link.table_name) + ")");
+      const Bone& f = fitted->bones()[static_cast<std::size_t>(fb)];
+      r.fitted_capsule = {f.start, f.end, f.surface_radius};
+    }
     const volumes::TriangleMesh mesh = io::readMesh(r.mesh_path);
     if (volumes::badEdgeCount(mesh) != 0)
       throw InputError(r.mesh_path, 0, "", "a closed, consistently oriented mesh (" +

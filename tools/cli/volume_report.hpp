@@ -18,6 +18,7 @@ struct RobotLinkReport {
   std::string mesh_path;
   volumes::LinkVolumes fit;  // real volume and the shapes fitted to the mesh (mesh frame, m)
   Capsule model_capsule;     // the robot model's bone with its surface radius (node frame)
+  Capsule fitted_capsule;    // the fitted model's bone (RobotVolumeOptions::fitted; node frame)
   // Union volume (m³) of the spheres a Bullet backend puts on the model capsule, by backend
   // name: every Bullet sphere-set backend of the registry ("bullet", "bullet_2380", "bullet_1886").
   std::map<std::string, volumes::SphereUnionVolume> sphere_sets;
@@ -26,6 +27,7 @@ struct RobotLinkReport {
 struct RobotVolumeOptions {
   std::string robot;   // model file (pa10.yaml or compatible: the bone names of kPa10Links)
   std::string meshes;  // directory with BASE.stl, J1.stl, …, J7.stl
+  std::string fitted;  // model file with the bones fitted to the meshes (pa10_fitted.yaml); "" for none
   bool fits = true;    // fit SSLs, spheres and coverings (false: real volumes and models only)
 };
 
@@ -35,6 +37,7 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options);
 
 // Default paths: the source tree's models/robots/pa10.yaml and ../shared/data's meshes.
 std::string defaultRobotModel();
+std::string defaultFittedRobotModel();
 std::string defaultMeshDir();
 
 inline double cm3(double m3) { return m3 * 1e6; }
