@@ -146,6 +146,9 @@ TEST(Urdf, PandaCapsulesFittedToTheCollisionMeshes) {
   EXPECT_LT(vol(s, "panda_link1"), 0.2 * vol(old, "panda_link1"));
   EXPECT_LT(vol(s, "panda_link5"), 0.1 * vol(old, "panda_link5"));
   std::printf("Panda: fitted capsules %.0f cm^3, bone-bound %.0f cm^3\n", fitted_total * 1e6, bound_total * 1e6);
+  // The README's figures (11 links with geometry).
+  EXPECT_NEAR(fitted_total * 1e6, 33129, 1);
+  EXPECT_NEAR(bound_total * 1e6, 238347, 1);
   // A search path holding a folder named after the package works as well.
   UrdfOptions searched = quietOptions();
   searched.bone_bound = true;  // the same meshes found: the same (bone-bound, fast) radii
