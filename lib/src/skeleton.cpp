@@ -96,6 +96,7 @@ int Skeleton::addNode(Node node) {
     c.name = std::move(name);
     c.node = index;
     c.angular = angular;
+    coordinate_index_.emplace(c.name, static_cast<int>(coordinates_.size()));  // keeps the first
     coordinates_.push_back(std::move(c));
   };
   const std::string& j = node.joint_name;
@@ -114,6 +115,7 @@ int Skeleton::addNode(Node node) {
         add(j + "." + axis_names[eulerAxis(node.joint.order, k)], true);
       break;
   }
+  node_index_.emplace(node.name, index);
   nodes_.push_back(std::move(node));
   return index;
 }
@@ -129,27 +131,19 @@ int Skeleton::addBone(Bone bone) {
   if (!bone.start.allFinite()) throw InputError("", 0, bone.name, "expected a finite start point");
   if (bone.name.empty()) bone.name = nodes_[bone.node].name;
   if (findBone(bone.name) >= 0) throw InputError("", 0, bone.name, "a bone of this name exists already");
+  bone_index_.emplace(bone.name, static_cast<int>(bones_.size()));
   bones_.push_back(std::move(bone));
   return static_cast<int>(bones_.size() - 1);
 }
 
-int Skeleton::findNode(std::string_view name) const {
-  for (std::size_t i = 0; i < nodes_.size(); ++i)
-    if (nodes_[i].name == name) return static_cast<int>(i);
-  return -1;
+int Skeleton::find(const Index& index, std::string_view name) {
+  const auto it = index.find(name);
+  return it == index.end() ? -1 : it->second;
 }
 
-int Skeleton::findCoordinate(std::string_view name) const {
-  for (std::size_t i = 0; i < coordinates_.size(); ++i)
-    if (coordinates_[i].name == name) return static_cast<int>(i);
-  return -1;
-}
-
-int Skeleton::findBone(std::string_view name) const {
-  for (std::size_t i = 0; i < bones_.size(); ++i)
-    if (bones_[i].name == name) return static_cast<int>(i);
-  return -1;
-}
+int Skeleton::findNode(std::string_view name) const { return find(node_index_, name); }
+int Skeleton::findCoordinate(std::string_view name) const { return find(coordinate_index_, name); }
+int Skeleton::findBone(std::string_view name) const { return find(bone_index_, name); }
 
 bool Skeleton::withinLimits(std::span<const double> q, double tolerance) const {
   assert(q.size() == coordinates_.size());

@@ -141,6 +141,31 @@ TEST(ForwardKinematics, CoordinatesOfABranchingTree) {
   EXPECT_EQ(ownCoordinateCount(s.nodes()[5]), 0);
 }
 
+// Names are found through the skeleton's index: every node, bone and coordinate by its name,
+// absent names and a refused duplicate leave the index as it was, and copies carry it along.
+TEST(Skeleton, FindsEveryNameThroughItsIndex) {
+  const Skeleton s = branchingTree();
+  for (std::size_t i = 0; i < s.nodes().size(); ++i) EXPECT_EQ(s.findNode(s.nodes()[i].name), static_cast<int>(i));
+  for (std::size_t i = 0; i < s.bones().size(); ++i) EXPECT_EQ(s.findBone(s.bones()[i].name), static_cast<int>(i));
+  for (std::size_t i = 0; i < s.coordinates().size(); ++i)
+    EXPECT_EQ(s.findCoordinate(s.coordinates()[i].name), static_cast<int>(i));
+  EXPECT_EQ(s.findNode("nope"), -1);
+  EXPECT_EQ(s.findBone(""), -1);
+  EXPECT_EQ(s.findCoordinate("c.w"), -1);
+  Skeleton t = s;
+  Node again;
+  again.name = "d";
+  again.parent = 0;
+  EXPECT_THROW(t.addNode(again), InputError);
+  EXPECT_EQ(t.findNode("d"), 4);
+  Node f;
+  f.name = "f";
+  f.parent = 4;
+  EXPECT_EQ(t.addNode(f), static_cast<int>(s.nodes().size()));
+  EXPECT_EQ(t.findNode("f"), static_cast<int>(s.nodes().size()));
+  EXPECT_EQ(s.findNode("f"), -1);  // the copy has its own index
+}
+
 TEST(ForwardKinematics, HandComputedPosesOfABranchingTree) {
   const Skeleton s = branchingTree();
   // root at (1, 2, 3) turned 90° about z; a turned 90° about z; b slides 0.5; c: Rz(0) Rx(90°) Ry(0).

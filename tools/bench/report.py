@@ -4,6 +4,8 @@
   report.py tables RESULT.json         Markdown tables of the per-frame figures (medians)
   report.py scaling RESULT.json PNG    log-log plot of ScaleScene (gnuplot) and the fitted
                                        exponents of time and pair tests against actor pairs
+  report.py readers RESULT.json        reading time of each reader (bench/readers_bench.cpp)
+                                       against input size N and the fitted exponent k, t ~ N^k
 
 Times are the medians of the repetitions (CPU time); every ratio is within the one run.
 """
@@ -128,9 +130,35 @@ plot {', '.join(plots)}
         print(f"| {backend} | {kt:.2f} | {kt_big:.2f} | {kp:.2f} | {kp_big:.2f} |")
 
 
+READERS = {"BvhJoints": "BVH, a chain of N joints (one frame)",
+           "BvhFrames": "BVH, 21 joints, N frames",
+           "UrdfLinks": "URDF, a chain of N links",
+           "ModelYamlNodes": "model YAML, a chain of N nodes",
+           "ScenarioWaypoints": "scenario YAML, N waypoints"}
+
+
+def readers(path):
+    ctx, m = medians(path)
+    print(f"<!-- rendered by tools/bench/report.py readers {os.path.basename(path)} -->")
+    print(f"From `{os.path.basename(path)}` ({header(ctx)}):\n")
+    print("| reader | input | N = 10 | N = 10⁴ | exponent k, N = 10…10⁴ | k, N = 10³…10⁴ |")
+    print("|---|---|---|---|---|---|")
+    for family, what in READERS.items():
+        pts = sorted((int(name.split("/")[1]), b["us"]) for name, b in m.items()
+                     if name.split("/")[0] == family and name.count("/") == 1 and name.split("/")[1].isdigit())
+        if len(pts) < 2:
+            continue
+        k = fit(pts)[0]
+        big = [p for p in pts if p[0] >= 1000]
+        k_big = fit(big)[0] if len(big) >= 2 else float("nan")
+        print(f"| `{family}` | {what} | {us(pts[0][1])} | {us(pts[-1][1])} | {k:.2f} | {k_big:.2f} |")
+
+
 if __name__ == "__main__":
     if len(sys.argv) == 3 and sys.argv[1] == "tables":
         tables(sys.argv[2])
+    elif len(sys.argv) == 3 and sys.argv[1] == "readers":
+        readers(sys.argv[2])
     elif len(sys.argv) == 4 and sys.argv[1] == "scaling":
         scaling(sys.argv[2], sys.argv[3])
     else:

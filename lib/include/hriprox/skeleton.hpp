@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <limits>
+#include <map>
 #include <span>
 #include <string>
 #include <string_view>
@@ -102,11 +103,14 @@ class Skeleton {
   const std::vector<Node>& nodes() const { return nodes_; }
   const std::vector<Bone>& bones() const { return bones_; }
   const std::vector<Coordinate>& coordinates() const { return coordinates_; }
-  std::vector<Coordinate>& coordinates() { return coordinates_; }  // to set limits
+  // To set limits; the names are indexed when the node is added and must not change.
+  std::vector<Coordinate>& coordinates() { return coordinates_; }
   std::size_t coordinateCount() const { return coordinates_.size(); }
 
+  // By name in O(log n), so that building a skeleton of n nodes costs O(n log n), not O(n²)
+  // (a reader adds and looks up every node by name).
   int findNode(std::string_view name) const;        // -1 when absent
-  int findCoordinate(std::string_view name) const;  // -1 when absent
+  int findCoordinate(std::string_view name) const;  // -1 when absent; the first of that name
   int findBone(std::string_view name) const;        // -1 when absent
 
   // True when every coordinate lies within its limits widened by `tolerance` (rad or m; the
@@ -117,9 +121,13 @@ class Skeleton {
   bool withinLimits(std::span<const double> q, double tolerance = kLimitTolerance) const;
 
  private:
+  using Index = std::map<std::string, int, std::less<>>;
+  static int find(const Index& index, std::string_view name);
+
   std::vector<Node> nodes_;
   std::vector<Bone> bones_;
   std::vector<Coordinate> coordinates_;
+  Index node_index_, bone_index_, coordinate_index_;
 };
 
 }  // namespace hriprox
