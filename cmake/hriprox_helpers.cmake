@@ -1,6 +1,6 @@
 # Helpers shared by every hriprox target.
 
-# Warnings on and clean (DESIGN.md §3).
+# Warnings on and clean: every target builds without a warning.
 function(hriprox_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
 endfunction()

@@ -4,6 +4,7 @@ hriprox_library(analytic ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hriprox_analytic PUBLIC hriprox::core)
 # The kernel's lane loops are branch-free only if GCC may ignore errno (sqrt) and FP traps
 # (selects that evaluate both sides); no other file needs or gets these flags. The instruction
-# sets are chosen per function inside the file, never for the whole target (DESIGN.md §4).
+# sets are chosen per function inside the file, never for the whole target
+# (hriprox_simd.hpp and the target_clones attributes in batch_kernel.cpp).
 set_source_files_properties(src/batch_kernel.cpp PROPERTIES
   COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")

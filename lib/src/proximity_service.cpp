@@ -497,18 +497,10 @@ void ProximityService::query(RobotId id, std::span<const double> q, double bound
     if (!(d.distance <= self_best) || (result.self_found && !(d.distance < result.self_distance)))
       continue;
     PairDistance& p = result.self_closest;
-    p.a = {r.actor, i};
-    p.b = {r.actor, j};
+    p = pairDistance({r.actor, i}, {r.actor, j}, d);
     p.name_a = bones[i].name;
     p.name_b = bones[j].name;
-    p.distance = d.distance;
     p.surface_distance = d.distance + 2.0 * r.padding;
-    p.point_a = d.point_a;
-    p.point_b = d.point_b;
-    p.normal = d.normal;
-    p.normal_defined = d.normal_defined;
-    p.s = d.s;
-    p.t = d.t;
     result.self_found = true;
     result.self_distance = d.distance;
     self_best = d.distance;

@@ -20,13 +20,6 @@ Vector3d unitOf(const Vector3d& v) {
   return w / w.norm();
 }
 
-// A unit vector perpendicular to v (v ≠ 0), chosen deterministically.
-Vector3d anyPerpendicular(const Vector3d& v) {
-  Eigen::Index smallest = 0;
-  v.cwiseAbs().minCoeff(&smallest);
-  return unitOf(v.cross(Vector3d::Unit(smallest)));
-}
-
 // Direction used when the cores meet: perpendicular to both cores where they cross,
 // perpendicular to the one core that has a direction otherwise, +x for two points.
 Vector3d fallbackNormal(const Vector3d& d1, const Vector3d& d2) {
@@ -83,6 +76,17 @@ Vector3d surfaceNormal(const Vector3d& n0, const Vector3d& d1, const Vector3d& d
 }
 
 }  // namespace
+
+Vector3d anyPerpendicular(const Vector3d& v) {
+  Eigen::Index smallest = 0;
+  v.cwiseAbs().minCoeff(&smallest);
+  return unitOf(v.cross(Vector3d::Unit(smallest)));
+}
+
+double coreScale(const Capsule& a, const Capsule& b) {
+  return std::max({a.a.cwiseAbs().maxCoeff(), a.b.cwiseAbs().maxCoeff(), b.a.cwiseAbs().maxCoeff(),
+                   b.b.cwiseAbs().maxCoeff()});
+}
 
 SignedDistance signedDistance(const Capsule& a, const Capsule& b) {
   const SegmentClosestPoints cp = closestPoints(a.segment(), b.segment());

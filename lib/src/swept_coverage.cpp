@@ -71,8 +71,13 @@ CoverageStats sweptCoverage(const Recording& recording, std::size_t every, Track
   for (std::size_t k = 0; k + every < frames; k += every) {
     if (progress && (k / every) % 64 == 0) progress(k, frames);
     const double t = static_cast<double>(k) * recording.frame_time;
-    if (tracker.push(t, recording.frame(k), Eigen::Isometry3d::Identity()) != Status::Ok)
-      throw InputError("", 0, "recording.frames", "frame " + std::to_string(k) + " refused by the tracker");
+    if (const Status status = tracker.push(t, recording.frame(k), Eigen::Isometry3d::Identity()); status != Status::Ok)
+      throw InputError("", 0, "recording.frames",
+                       "frame " + std::to_string(k) + " refused by the tracker: " + std::string(toString(status)) +
+                           (status == Status::Implausible
+                                ? " (a link faster than max_link_speed, " + std::to_string(options.max_link_speed) +
+                                      " m/s: a jump in the capture, or its length unit (--scale) is wrong)"
+                                : ""));
     if (k < 2 * every) continue;  // the estimators' first frames
     const std::span<const Capsule> dynamic = tracker.capsules();
     for (std::size_t b = 0; b < bones; ++b) {

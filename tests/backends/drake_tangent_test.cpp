@@ -1,6 +1,5 @@
-// Drake's capsule–capsule characterisation case (peer case CC15 of
-// shared/reference/peer_cases.md, from geometry/proximity/test/
-// distance_to_shape_characterize_test.cc): capsule A (r 0.2, length 0.102) and capsule B
+// Drake's capsule–capsule characterisation case (github.com/RobotLocomotion/drake,
+// geometry/proximity/test/distance_to_shape_characterize_test.cc): capsule A (r 0.2, length 0.102) and capsule B
 // (r 0.038, length 0.2), each with two tangent samples — a point on the barrel and one on the
 // +z cap, with their outward normals. B is posed so that its sample point lies 2 mm outside
 // (or inside) A's sample point along A's normal, with the normals anti-parallel, in two world

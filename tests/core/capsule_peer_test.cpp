@@ -1,5 +1,5 @@
 // Capsule–capsule, sphere–sphere and sphere–capsule signed distances against the FCL, coal,
-// Bullet and Tesseract suites (shared/reference/peer_cases.md §2–§4) with their tolerances;
+// Bullet and Tesseract suites (their numbers, with the test each comes from, are in hriprox/testing/peer_cases.hpp) with their tolerances;
 // every result is also checked for consistency and against the exact rational reference.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
-// Segment–segment closest points against the FCL suite (shared/reference/peer_cases.md §1,
-// cases SS-1..22) with FCL's tolerances, and every case also against the exact rational
+// Segment–segment closest points against the FCL suite (test/test_fcl_capsule_capsule.cpp,
+// SegmentSegmentNearestPtTest; cases SS-1..22) with FCL's tolerances, and every case also against the exact rational
 // reference at the rounding level of the inputs.
 #include <gtest/gtest.h>
 

@@ -1,5 +1,5 @@
 // First checks of the kernel and the analytic backend against FCL peer cases
-// (shared/reference/peer_cases.md §1, §2); the thorough suites live beside this file.
+// (FCL's test/test_fcl_capsule_capsule.cpp; the numbers are in hriprox/testing/peer_cases.hpp); the thorough suites live beside this file.
 #include <gtest/gtest.h>
 
 #include "hriprox/backends.hpp"

@@ -15,6 +15,7 @@
 #include "fuzz_support.hpp"
 #include "hriprox/io/data_path.hpp"
 #include "hriprox/io/scenario.hpp"
+#include "hriprox/scenario/limits.hpp"
 
 #ifndef HRIPROX_SOURCE_DIR
 #define HRIPROX_SOURCE_DIR "."

@@ -3,6 +3,7 @@
 // instants of real closeness the monitor misses and how long it stops.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <memory>
@@ -74,13 +75,26 @@ std::vector<RadiusModel> parseRadii(const std::string& text) {
   return out;
 }
 
+// Shortest text that reads back as the same double (std::to_string's 6 decimals hide the
+// difference between a frame time of 0.0083333 s and 1/120 s).
+std::string exactText(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  for (int digits = 1; digits <= 17; ++digits) {
+    char shorter[32];
+    std::snprintf(shorter, sizeof shorter, "%.*g", digits, v);
+    if (std::strtod(shorter, nullptr) == v) return shorter;
+  }
+  return buf;
+}
+
 // The sample step of a monitor period on the capture's frames.
 std::size_t sampleStep(double period, double frame_time) {
   const double ratio = period / frame_time;
   const double every = std::round(ratio);
   if (every < 1.0 || std::abs(ratio - every) > 1e-6 * ratio)
     throw InputError("", 0, "--period",
-                     "a whole multiple of the capture's frame time " + std::to_string(frame_time) + " s, got " + std::to_string(period));
+                     "a whole multiple of the capture's frame time " + exactText(frame_time) + " s, got " + exactText(period));
   return static_cast<std::size_t>(every);
 }
 

@@ -56,18 +56,7 @@ void AnalyticBackend::rebuild(ActorId id) {
 
 PairDistance AnalyticBackend::exactPair(ActorId a, std::uint32_t i, ActorId b,
                                         std::uint32_t j) const {
-  const SignedDistance d = signedDistance(actor(a).capsules[i], actor(b).capsules[j]);
-  PairDistance p;
-  p.a = {a, i};
-  p.b = {b, j};
-  p.distance = d.distance;
-  p.point_a = d.point_a;
-  p.point_b = d.point_b;
-  p.normal = d.normal;
-  p.normal_defined = d.normal_defined;
-  p.s = d.s;
-  p.t = d.t;
-  return p;
+  return pairDistance({a, i}, {b, j}, signedDistance(actor(a).capsules[i], actor(b).capsules[j]));
 }
 
 void AnalyticBackend::scalarQuery(ActorId a, ActorId b, const DistanceRequest& request,

@@ -39,12 +39,6 @@ void checkDoublePrecision() {
         "pkg-config bullet-float64 together with -DBT_USE_DOUBLE_PRECISION");
 }
 
-Vector3d anyPerpendicular(const Vector3d& v) {
-  Eigen::Index smallest = 0;
-  v.cwiseAbs().minCoeff(&smallest);
-  return v.cross(Vector3d::Unit(smallest)).stableNormalized();
-}
-
 struct BtActor {
   bool alive = false;
   std::vector<std::uint32_t> link_first;  // first sphere of each link; size links + 1

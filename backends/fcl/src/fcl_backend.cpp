@@ -50,18 +50,6 @@ struct FclActor {
   std::unique_ptr<fcl::DynamicAABBTreeCollisionManagerd> manager;
 };
 
-// A unit vector perpendicular to v (v ≠ 0), chosen deterministically.
-Vector3d anyPerpendicular(const Vector3d& v) {
-  Eigen::Index smallest = 0;
-  v.cwiseAbs().minCoeff(&smallest);
-  return v.cross(Vector3d::Unit(smallest)).stableNormalized();
-}
-
-double sceneScale(const Capsule& a, const Capsule& b) {
-  return std::max({a.a.cwiseAbs().maxCoeff(), a.b.cwiseAbs().maxCoeff(), b.a.cwiseAbs().maxCoeff(),
-                   b.b.cwiseAbs().maxCoeff()});
-}
-
 void setPose(FclLink& link, const Capsule& c) {
   const Vector3d axis = c.b - c.a;
   const double length = axis.norm();
@@ -138,15 +126,7 @@ PairDistance fclPair(const FclLink& la, const Capsule& ca, const FclLink& lb, co
   PairDistance p;
   if ((la.zero_length || lb.zero_length) && d < 0.0) {
     // FCL's sphere routines say only "−1, overlapping": use the exact formula instead.
-    const SignedDistance e = signedDistance(ca, cb);
-    p.distance = e.distance;
-    p.point_a = e.point_a;
-    p.point_b = e.point_b;
-    p.normal = e.normal;
-    p.normal_defined = e.normal_defined;
-    p.s = e.s;
-    p.t = e.t;
-    return p;
+    return pairDistance(p.a, p.b, signedDistance(ca, cb));  // links are set by the caller
   }
   p.distance = d;
   p.point_a = fr.nearest_points[0];
@@ -157,7 +137,7 @@ PairDistance fclPair(const FclLink& la, const Capsule& ca, const FclLink& lb, co
   const Vector3d core_a = sa.at(p.s), core_b = sb.at(p.t);
   const Vector3d gap = core_b - core_a;
   const double gap_norm = gap.stableNorm();
-  const double noise = 64.0 * std::numeric_limits<double>::epsilon() * sceneScale(ca, cb);
+  const double noise = 64.0 * std::numeric_limits<double>::epsilon() * coreScale(ca, cb);
   if (gap_norm > noise && gap_norm > 0.0) {
     p.normal = gap / gap_norm;
     p.normal_defined = true;

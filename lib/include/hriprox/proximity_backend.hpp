@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "hriprox/geometry.hpp"
+#include "hriprox/signed_distance.hpp"
 
 namespace hriprox {
 
@@ -55,6 +56,23 @@ struct PairDistance {
   double s = 0.0;  // parameter of the witness along a's capsule axis, in [0, 1]
   double t = 0.0;  // parameter of the witness along b's capsule axis, in [0, 1]
 };
+
+// The pair result of an exact signed distance between links a and b: every backend that
+// measures a pair with signedDistance() reports it through this one copy (names and
+// surface_distance are the caller's).
+inline PairDistance pairDistance(LinkRef a, LinkRef b, const SignedDistance& d) {
+  PairDistance p;
+  p.a = a;
+  p.b = b;
+  p.distance = d.distance;
+  p.point_a = d.point_a;
+  p.point_b = d.point_b;
+  p.normal = d.normal;
+  p.normal_defined = d.normal_defined;
+  p.s = d.s;
+  p.t = d.t;
+  return p;
+}
 
 struct DistanceResult {
   bool found = false;    // false when no enabled pair lies within max_distance

@@ -20,6 +20,15 @@ struct SignedDistance {
 };
 
 SignedDistance signedDistance(const Capsule& a, const Capsule& b);
+
+// The helpers every backend needs around it, in one place:
+// a unit vector perpendicular to v (v ≠ 0), chosen deterministically (v × the axis of v's
+// smallest component, normalised without under- or overflow): the normal a backend reports
+// where two cores meet and no direction is defined; zero for a zero vector.
+Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d& v);
+// The largest absolute coordinate of the four core end points (m): the scale of a pair's
+// rounding noise, to which "the cores meet" is compared.
+double coreScale(const Capsule& a, const Capsule& b);
 inline SignedDistance signedDistance(const Capsule& a, const Sphere& b) {
   return signedDistance(a, toCapsule(b));
 }

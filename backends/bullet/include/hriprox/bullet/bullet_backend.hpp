@@ -22,7 +22,7 @@ struct BulletOptions {
   std::optional<SphereSetModel> model;  // per-link counts (models/spheres/*.yaml), optional
 };
 
-// How Bullet is used, and why (see DESIGN.md §4):
+// How Bullet is used, and why:
 // - Links against the double-precision build; the constructor refuses a build whose headers
 //   and library disagree on the precision (std::runtime_error).
 // - Separate btSphereShape objects (a btMultiSphereShape is the convex hull of its spheres,

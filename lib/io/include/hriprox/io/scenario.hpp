@@ -1,4 +1,4 @@
-// Reader of scenario files (models/scenarios/*.yaml, format in models/scenarios/README.md):
+// Reader of scenario files (models/scenarios/*.yaml, format in models/README.md, "scenarios/"):
 // actors with their models, placements, motion sources and root paths, the sampling period,
 // noise, monitor settings and checked pairs. Errors name the file, line and key.
 #pragma once
