@@ -132,6 +132,27 @@ TEST_F(CoverageCli, ReplayTakesTheRadiusModel) {
   EXPECT_EQ(runCli("replay " + scenario + " --no-plots --radius hinge --out '" + (dir_ / "x").string() + "'").status, 2);
 }
 
+// --skip leaves out the first frames; the frame time in a --period error is printed in full,
+// and a frame the tracker refuses names the reason.
+TEST_F(CoverageCli, SkipFramesAndSayWhyAFrameIsRefused) {
+  const CommandRun skipped = runCli("coverage " + human() + " --skip 1000 --period 0.05 --radius eq1");
+  ASSERT_EQ(skipped.status, 0) << skipped.output;
+  EXPECT_NE(skipped.output.find("2069 frames at 0.01 s"), std::string::npos) << skipped.output;  // 3069 - 1000
+  const CommandRun all = runCli("coverage " + human() + " --skip 3069 --period 0.05 --radius eq1");
+  EXPECT_EQ(all.status, 2) << all.output;
+  EXPECT_NE(all.output.find("--skip: fewer frames to leave out than the capture's 3069, got 3069"), std::string::npos)
+      << all.output;
+  const CommandRun period = runCli("coverage " + human() + " --period 0.015 --radius eq1");
+  EXPECT_EQ(period.status, 2);
+  EXPECT_NE(period.output.find("a whole multiple of the capture's frame time 0.01 s, got 0.015"), std::string::npos)
+      << period.output;
+  // Read in metres instead of centimetres the boxer's fists move at some 800 m/s.
+  const CommandRun huge = runCli("coverage '" + hriprox::testing::kBoxingToesBvh + "' --scale 1 --period 0.05 --radius eq1");
+  EXPECT_EQ(huge.status, 2) << huge.output;
+  EXPECT_NE(huge.output.find("refused by the tracker: implausible (a link faster than max_link_speed"), std::string::npos)
+      << huge.output;
+}
+
 TEST_F(CoverageCli, BadOptionsExitTwo) {
   for (const std::string& args : {std::string(" --period 0.015 --radius eq1"), std::string(" --period 0.05 --radius hinge"),
                                   std::string(" --radius eq1"), std::string(" --period 0.05"),

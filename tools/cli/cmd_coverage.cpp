@@ -35,6 +35,7 @@ struct CoverageArgs {
   std::string backend = "analytic";
   std::string json;
   bool observed = false;
+  std::size_t skip = 0;
 };
 
 std::vector<std::string> splitList(const std::string& text) {
@@ -135,6 +136,15 @@ void runCoverage(const CoverageArgs& args) {
   rec.skeleton = std::make_shared<const Skeleton>(std::move(capture.skeleton));
   rec.frame_time = capture.frame_time;
   rec.frames = std::move(capture.frames);
+  if (args.skip > 0) {
+    const std::size_t dof = rec.skeleton->coordinateCount();
+    const std::size_t frames = dof ? rec.frames.size() / dof : 0;
+    if (args.skip >= frames)
+      throw InputError(args.motion.source, 0, "--skip",
+                       "fewer frames to leave out than the capture's " + std::to_string(frames) + ", got " +
+                           std::to_string(args.skip));
+    rec.frames.erase(rec.frames.begin(), rec.frames.begin() + static_cast<std::ptrdiff_t>(args.skip * dof));
+  }
 
   const std::string limits_path = args.limits.empty() ? sourceDir() + "/models/limits/human.yaml" : args.limits;
   const io::MotionLimitsTable table = io::readMotionLimits(limits_path);
@@ -243,6 +253,9 @@ const bool registered = registerCommand(
       sub.add_option("--scale", args->motion.scale, "BVH length unit in metres (0.01: centimetres)")->capture_default_str();
       sub.add_option("--period", args->periods, "Monitor periods in s, comma-separated (e.g. 0.01,0.05)");
       sub.add_option("--radius", args->radii, "Radius models, comma-separated: static,eq1,conservative,reachable");
+      sub.add_option("--skip", args->skip,
+                     "Leave out the capture's first N frames (e.g. the T-pose CMU conversions start with)")
+          ->capture_default_str();
       sub.add_flag("--observed", args->observed, "Print each bone's fastest end speed and largest acceleration, then stop");
       sub.add_option("--limits", args->limits, "Motion limits for reachable (YAML; default models/limits/human.yaml)");
       sub.add_option("--estimator", args->estimator, "Rate estimator")->capture_default_str();
