@@ -26,6 +26,13 @@ foreach(_t ${_tests})
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
 
+# The planning example on the speed-scale objective: exit 0 when it finds a valid path faster
+# under the monitor than the straight swing (tools/examples/plan_fast_pa10.cpp).
+if(TARGET plan_fast_pa10)
+  add_test(NAME plan_fast_pa10_example COMMAND plan_fast_pa10 --iterations 600)
+  set_tests_properties(plan_fast_pa10_example PROPERTIES TIMEOUT 120)
+endif()
+
 # Tests that are not GoogleTest executables (scripts, the installed-package consumer).
 file(GLOB _cmake_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cmake)
 foreach(_c ${_cmake_tests})

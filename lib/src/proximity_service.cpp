@@ -201,6 +201,8 @@ std::span<const double> ProximityService::robotState(RobotId id) const { return 
 
 double ProximityService::selfMargin(RobotId id) const { return robot(id).self_margin; }
 
+const Eigen::Isometry3d& ProximityService::robotBase(RobotId id) const { return robot(id).base; }
+
 RobotId ProximityService::addRobot(std::string name, std::shared_ptr<const Skeleton> skeleton,
                                    RobotOptions options) {
   if (name == kObstacleActor)

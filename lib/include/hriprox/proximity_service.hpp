@@ -115,6 +115,7 @@ class ProximityService {
   // or at its lower limit when 0 is outside the limits). Radians / metres in skeleton order.
   void setRobotState(RobotId robot, std::span<const double> q);
   void setRobotBase(RobotId robot, const Eigen::Isometry3d& base);
+  const Eigen::Isometry3d& robotBase(RobotId robot) const;  // its root's parent pose (world)
   std::span<const double> robotState(RobotId robot) const;
 
   // A human with the given link names (for a Skeleton: its bone names, in bone order). Its
