@@ -1,17 +1,13 @@
 // The speed-scale objective (hriprox/ompl/speed_scale_objective.hpp) on the scene of
 // tools/examples/plan_pa10.cpp: its directed speed against central differences of the
 // witness point through the forward kinematics, its motion cost against length / speed where
-// nothing slows the robot, and RRT* with it against RRT* on path length (the example
-// tools/examples/plan_fast_pa10.cpp).
+// nothing slows the robot, and its ranking of a short slowed path against a longer fast one.
 #include <gtest/gtest.h>
 
 #if __has_include("hriprox/ompl/speed_scale_objective.hpp")
 
 #include <ompl/base/objectives/PathLengthOptimizationObjective.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
-#include <ompl/geometric/PathGeometric.h>
-#include <ompl/geometric/SimpleSetup.h>
-#include <ompl/geometric/planners/rrt/RRTstar.h>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -23,7 +19,6 @@
 #include "hriprox/ompl/validity_checker.hpp"
 
 namespace ob = ompl::base;
-namespace og = ompl::geometric;
 using namespace hriprox;
 
 namespace {
@@ -136,8 +131,8 @@ TEST(SpeedScaleObjective, MotionCostIsTheScaledDuration) {
 
 // Two ways from start to goal: the swing past the operator (raised above the thighs) and a
 // detour that lifts the arm over the top. Path length prefers the swing; the speed-scaled
-// duration prefers the detour, which keeps the robot at full speed. RRT* with the objective
-// then finds a valid path whose cost is that duration.
+// duration prefers the detour, which keeps the robot at full speed. (RRT* on the objective:
+// tools/examples/plan_fast_pa10.cpp, run by ctest as plan_fast_pa10_example.)
 TEST(SpeedScaleObjective, PrefersPathsThatKeepTheRobotFast) {
   PlanningScene st;
   auto objective = std::make_shared<SpeedScaleObjective>(st.si, st.checker, standing());
@@ -163,31 +158,6 @@ TEST(SpeedScaleObjective, PrefersPathsThatKeepTheRobotFast) {
   EXPECT_NEAR(swing_time, 13.835, 5e-4);
   EXPECT_NEAR(detour_length, 3.425, 5e-4);
   EXPECT_NEAR(detour_time, 3.425, 5e-4);
-
-  auto pdef = std::make_shared<ob::ProblemDefinition>(st.si);
-  pdef->setStartAndGoalStates(makeJointState(st.space, st.scene.start), makeJointState(st.space, st.scene.goal));
-  pdef->setOptimizationObjective(objective);
-  auto planner = std::make_shared<og::RRTstar>(st.si);
-  planner->setRange(0.5);
-  planner->setGoalBias(0.2);
-  planner->setProblemDefinition(pdef);
-  planner->setup();
-  // A fixed number of the planner's checks of the condition (once per iteration), not a time
-  // budget: the same tree on any machine.
-  int checks = 0;
-  ASSERT_EQ(planner->solve(ob::PlannerTerminationCondition([&] { return ++checks > 600; })),
-            ob::PlannerStatus::EXACT_SOLUTION);
-  const auto& path = *pdef->getSolutionPath()->as<og::PathGeometric>();
-  EXPECT_TRUE(path.check());
-  double duration = 0.0, scaled = 0.0;
-  for (std::size_t k = 0; k + 1 < path.getStateCount(); ++k) {
-    duration += objective->motionCost(path.getState(k), path.getState(k + 1)).value();
-    scaled += st.si->distance(path.getState(k), path.getState(k + 1)) *
-              objective->meanSpeedScale(path.getState(k), path.getState(k + 1));
-  }
-  EXPECT_NEAR(path.cost(objective).value(), duration, 1e-9);
-  std::printf("RRT* on the scaled duration, 600 iterations: %.3f rad, %.3f s scaled, mean scale %.3f\n", path.length(),
-              duration, scaled / path.length());
 }
 
 }  // namespace
