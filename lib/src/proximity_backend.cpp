@@ -7,6 +7,16 @@
 #include "hriprox/error.hpp"
 
 namespace hriprox {
+namespace {
+
+bool isRigid(const Eigen::Isometry3d& pose) {
+  if (!pose.matrix().allFinite()) return false;
+  const Eigen::Matrix3d r = pose.linear();
+  return (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() <= 1e-6 &&
+         r.determinant() > 0.0 && pose.translation().cwiseAbs().maxCoeff() <= kMaxCoordinate;
+}
+
+}  // namespace
 
 ProximityBackend::~ProximityBackend() = default;
 
@@ -33,6 +43,7 @@ ActorId ProximityBackend::addActor(std::string_view name, std::span<const std::s
   a.enabled.assign(link_names.size(), 1);
   a.capsules.assign(link_names.size(), Capsule{});
   a.surface_radii.assign(link_names.size(), 0.0);
+  a.meshes.resize(link_names.size());
   // Ids are never reused, so a stale id cannot address a newer actor.
   actors_.push_back(std::move(a));
   const auto id = static_cast<ActorId>(actors_.size() - 1);
@@ -92,7 +103,8 @@ std::span<const double> ProximityBackend::surfaceRadii(ActorId id) const {
 }
 
 void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules,
-                                   std::span<const double> surface_radii) {
+                                   std::span<const double> surface_radii,
+                                   std::span<const Eigen::Isometry3d> link_poses) {
   const Actor& a = actor(id);
   const std::size_t n = a.link_names.size();
   if (capsules.size() != n)
@@ -102,6 +114,11 @@ void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules
     throw InputError("", 0, a.name,
                      "expected " + std::to_string(n) + " surface radii, got " +
                          std::to_string(surface_radii.size()));
+  const bool meshed = !a.poses.empty();
+  if (meshed && link_poses.size() != n)
+    throw InputError("", 0, a.name + "/link_poses",
+                     "expected " + std::to_string(n) + " link poses (the actor has meshes), got " +
+                         std::to_string(link_poses.size()));
   // Validate everything before storing anything: a bad frame leaves the last good state.
   for (std::size_t i = 0; i < n; ++i) {
     if (!isValid(capsules[i]))
@@ -112,13 +129,43 @@ void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules
           surface_radii[i] <= capsules[i].radius))
       throw InputError("", 0, a.name + "/" + a.link_names[i],
                        "expected a finite surface radius between 0 and the dynamic radius");
+    if (meshed && !isRigid(link_poses[i]))
+      throw InputError("", 0, a.name + "/" + a.link_names[i],
+                       "expected a finite rigid link pose (rotation orthonormal to 1e-6)");
   }
   Actor& m = actors_[id];
   std::copy(capsules.begin(), capsules.end(), m.capsules.begin());
   for (std::size_t i = 0; i < n; ++i)
     m.surface_radii[i] = surface_radii.empty() ? capsules[i].radius : surface_radii[i];
+  if (meshed) std::copy(link_poses.begin(), link_poses.end(), m.poses.begin());
   onActorUpdated(id);
 }
+
+void ProximityBackend::setLinkMesh(ActorId id, std::uint32_t link,
+                                   std::shared_ptr<const volumes::TriangleMesh> mesh) {
+  const Actor& a = actor(id);
+  if (link >= a.link_names.size())
+    throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
+  if (mesh) volumes::validate(*mesh, a.name + "/" + a.link_names[link] + " mesh");
+  Actor& m = actors_[id];
+  m.meshes[link] = std::move(mesh);
+  const bool any = std::any_of(m.meshes.begin(), m.meshes.end(), [](const auto& p) { return p != nullptr; });
+  if (!any) m.poses.clear();
+  else if (m.poses.empty()) m.poses.assign(m.link_names.size(), Eigen::Isometry3d::Identity());
+  onLinkMeshChanged(id, link);
+}
+
+const std::shared_ptr<const volumes::TriangleMesh>& ProximityBackend::linkMesh(ActorId id,
+                                                                               std::uint32_t link) const {
+  const Actor& a = actor(id);
+  if (link >= a.link_names.size())
+    throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
+  return a.meshes[link];
+}
+
+bool ProximityBackend::hasLinkMeshes(ActorId id) const { return !actor(id).poses.empty(); }
+
+std::span<const Eigen::Isometry3d> ProximityBackend::linkPoses(ActorId id) const { return actor(id).poses; }
 
 void ProximityBackend::finish(PairDistance& pair) const {
   const Actor& a = actors_[pair.a.actor];

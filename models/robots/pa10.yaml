@@ -11,6 +11,10 @@
 # largest distance of a primitive's surface from the segment, rounded up to 0.1 mm. The
 # primitive that sets it is named per link. The gripper (HAND_L, HAND_R, prismatic ±0.03 m) is
 # part of W2's bone. See also ../shared/data/pa10-derived/pa10_kinematics.csv.
+#
+# Meshes (`mesh:`): the Choreonoid link meshes converted to STL, each in its link's frame, in
+# ../shared/data/pa10-derived/choreonoid_stl; they are not in this repository, so tools take
+# their directory with --meshes (the hriprox command defaults to that directory).
 name: pa10
 angle_unit: degree
 nodes:
@@ -19,6 +23,7 @@ nodes:
     bone:
       to: S1
       radius: 0.115   # BASE Cylinder radius 0.115 height 0.2, on the bone axis
+      mesh: BASE.stl
   - name: S1
     parent: base
     offset: [0, 0, 0.2]   # J1 translation
@@ -28,6 +33,7 @@ nodes:
       # J1 Capsule radius 0.058 height 0.062 at [-0.09, 0, 0.09] (along Z): its upper sphere
       # centre (-0.09, 0, 0.121) is 0.0902 from the segment end, + 0.058 = 0.1482
       radius: 0.1482
+      mesh: J1.stl
   - name: S2
     parent: S1
     offset: [0, 0, 0.115]   # J2 translation
@@ -37,6 +43,7 @@ nodes:
       # J2 Cylinder radius 0.06 height 0.15 along X at x = -0.002: rim at x = -0.077,
       # hypot(0.077, 0.06) = 0.09762
       radius: 0.0977
+      mesh: J2.stl
   - name: S3
     parent: S2
     offset: [0, 0, 0.28]   # J3 translation
@@ -44,6 +51,7 @@ nodes:
     bone:
       to: E1
       radius: 0.113   # J3 Capsules radius 0.058 at x = ±0.055 (inside z 0 … 0.17): 0.055 + 0.058
+      mesh: J3.stl
   - name: E1
     parent: S3
     offset: [0, 0, 0.17]   # J4 translation
@@ -52,6 +60,7 @@ nodes:
       to: E2
       # J4 Cylinder radius 0.05 height 0.1 along X at the origin: hypot(0.05, 0.05) = 0.07071
       radius: 0.0708
+      mesh: J4.stl
   - name: E2
     parent: E1
     offset: [0, 0, 0.25]   # J5 translation
@@ -60,6 +69,7 @@ nodes:
       to: W1
       # J5 Boxes 0.03 × 0.07 × 0.27 centred at (±0.065, 0, 0.14): outer corners 0.09304 away
       radius: 0.0931
+      mesh: J5.stl
   - name: W1
     parent: E2
     offset: [-0.0025, 0, 0.25]   # J6 translation
@@ -69,6 +79,7 @@ nodes:
       # J6 Cylinder radius 0.035 height 0.05 at z = -0.12 lies behind the joint (down to
       # z = -0.145): hypot(0.145, 0.035) = 0.14916 from the bone start
       radius: 0.1492
+      mesh: J6.stl
   - name: W2
     parent: W1
     offset: [0, 0, 0.08]   # J7 translation
@@ -80,3 +91,4 @@ nodes:
       # fingers fully open (±0.03): box corners at |x| = 0.015, |y| = 0.04, hypot = 0.04272
       # (J7 Cylinder radius 0.04 is inside)
       radius: 0.0428
+      mesh: J7.stl

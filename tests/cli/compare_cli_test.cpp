@@ -1,6 +1,7 @@
 // `hriprox compare` on a short scenario: each representation's pair count is its model size
 // (18 × 8 = 144 capsule pairs, 2380 and 1886 sphere pairs), the exact capsule backends agree
-// with the analytic one to 1e-12 m, sphere sets are conservative, and bad input exits with 2.
+// with the analytic one to 1e-12 m, sphere sets are conservative, every representation is held
+// to the robot's real surface (fcl_mesh), and bad input exits with 2.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -72,7 +73,26 @@ TEST(CompareCli, CountsAgreementAndWaste) {
     EXPECT_GT(b.at("frame_ns_median").get<double>(), 0.0);
     EXPECT_GE(b.at("frame_ns_p99").get<double>(), b.at("frame_ns_median").get<double>());
     ASSERT_TRUE(b.at("waste_cm3").is_number());
-    EXPECT_GT(b.at("waste_cm3").get<double>(), 0.0);
+    if (name != "fcl_mesh") {
+      EXPECT_GT(b.at("waste_cm3").get<double>(), 0.0);
+    }
+  }
+  // The truth: fcl_mesh with the PA-10 meshes pa10.yaml names. Every representation holds the
+  // surface (no frame farther than the mesh), so its slack is >= 0 and below its own bound.
+  ASSERT_TRUE(by.count("fcl_mesh"));
+  EXPECT_EQ(by["fcl_mesh"].at("waste_vs_mesh_cm3").get<double>(), 0.0);
+  EXPECT_EQ(by["fcl_mesh"].at("slack_vs_mesh_m").at("max").get<double>(), 0.0);
+  EXPECT_EQ(by["fcl_mesh"].at("model_pairs").get<int>(), 144);
+  for (auto& [name, b] : by) {
+    SCOPED_TRACE(name);
+    EXPECT_EQ(b.at("distances_vs_mesh").get<int>(), 60);
+    EXPECT_EQ(b.at("violations_vs_mesh").get<int>(), 0);
+    const double mean = b.at("slack_vs_mesh_m").at("mean").get<double>();
+    const double max = b.at("slack_vs_mesh_m").at("max").get<double>();
+    EXPECT_GE(mean, 0.0);
+    EXPECT_GE(max, mean);
+    EXPECT_LT(max, 0.3);
+    EXPECT_EQ(b.at("waste_vs_mesh_cm3").get<double>(), b.at("waste_cm3").get<double>());
   }
   // Spheres covering a capsule hold it: their union wastes more than the capsule.
   if (by.count("bullet")) {

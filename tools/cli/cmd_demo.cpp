@@ -86,7 +86,9 @@ void runDemo(const DemoArgs& args) {
   Report report;
   const std::string path = args.scenario.empty() ? sourceDir() + "/models/scenarios/assembly.yaml" : args.scenario;
   std::shared_ptr<const scenario::Scenario> sc = io::readScenario(path);
-  const std::vector<std::string> backends = args.backends.empty() ? backendNames() : args.backends;
+  std::vector<std::string> backends = args.backends.empty() ? backendNames() : args.backends;
+  // fcl_mesh measures to the robot's meshes, which the demo does not load (`hriprox compare` does).
+  if (args.backends.empty()) std::erase(backends, std::string("fcl_mesh"));
   const std::size_t frames = sc->frameCount();
   std::string robot = sc->checks.empty() ? "-" : sc->actors[sc->checks.front().robot].name;
   report.print("hriprox demo: %s (%s)\n", sc->name.c_str(), sc->description.c_str());

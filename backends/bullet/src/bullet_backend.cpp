@@ -11,6 +11,7 @@
 #include "hriprox/bullet/sphere_covering.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/pair_accumulator.hpp"
+#include "hriprox/segment_distance.hpp"
 
 namespace hriprox {
 namespace {
@@ -49,6 +50,7 @@ struct BtActor {
   std::vector<double> radii;
   std::vector<double> params;  // axis parameter of each centre on its capsule
   std::vector<std::uint32_t> sphere_link;
+  std::vector<const std::vector<Sphere>*> fixed;  // per link: mesh-fitted spheres (link frame) or null
 };
 
 struct LinkPairBest {
@@ -128,6 +130,7 @@ struct BulletBackend::Impl {
   std::vector<BtActor> actors;       // indexed by ActorId
   std::vector<LinkPairBest> scratch;  // links_a × links_b, reused across queries
   double last_best = kInf;            // previous minimum: the first search margin
+  std::vector<unsigned char> meshed;  // scratch: which links of an actor carry a mesh
 
   Impl() {
     checkDoublePrecision();
@@ -182,10 +185,27 @@ struct BulletBackend::Impl {
     }
   }
 
-  void update(ActorId id, std::span<const Capsule> caps) {
+  // poses: the link poses while the actor has meshes (else empty); meshed[l]: link l carries one.
+  void update(ActorId id, std::span<const Capsule> caps, std::span<const double> surface,
+              std::span<const Eigen::Isometry3d> poses, const std::vector<unsigned char>& meshed) {
     BtActor& a = get(id);
     for (std::size_t l = 0; l < caps.size(); ++l) {
       const std::uint32_t first = a.link_first[l], count = a.link_first[l + 1] - first;
+      if (a.fixed[l] && meshed[l] && !poses.empty()) {
+        // Mesh-fitted spheres ride on the link frame, inflated by the link's motion term.
+        const double motion = caps[l].radius - surface[l];
+        a.link_excess[l] = kInf;  // they hold the mesh, not necessarily the capsule
+        for (std::uint32_t s = first; s < first + count; ++s) {
+          const Sphere& local = (*a.fixed[l])[s - first];
+          const Vector3d c = poses[l] * local.center;
+          a.centres[s] = c;
+          a.params[s] = closestParameter(caps[l].segment(), c);
+          a.radii[s] = local.radius + motion;
+          a.shapes[s]->setUnscaledRadius(a.radii[s]);
+          a.objects[s]->getWorldTransform().setOrigin(btVector3(c.x(), c.y(), c.z()));
+        }
+        continue;
+      }
       const CapsuleCovering cov = coverCapsule(caps[l], std::span(a.centres).subspan(first, count),
                                                std::span(a.params).subspan(first, count));
       a.link_excess[l] = cov.excess;
@@ -255,12 +275,27 @@ void BulletBackend::onActorAdded(ActorId id) {
   std::vector<int> counts(a.link_names.size(), options_.spheres_per_link);
   if (options_.model) counts = options_.model->countsFor(a.link_names, options_.spheres_per_link);
   impl_->add(id, counts);
-  impl_->update(id, a.capsules);
+  BtActor& ba = impl_->get(id);
+  ba.fixed.assign(a.link_names.size(), nullptr);
+  if (options_.model)
+    for (std::size_t l = 0; l < a.link_names.size(); ++l) {
+      const std::vector<Sphere>* s = options_.model->linkSpheres(a.link_names[l]);
+      if (s && static_cast<int>(s->size()) == counts[l]) ba.fixed[l] = s;
+    }
+  onActorUpdated(id);
 }
+
+void BulletBackend::onLinkMeshChanged(ActorId id, std::uint32_t) { onActorUpdated(id); }
 
 void BulletBackend::onActorRemoved(ActorId id) { impl_->release(impl_->get(id)); }
 
-void BulletBackend::onActorUpdated(ActorId id) { impl_->update(id, actor(id).capsules); }
+void BulletBackend::onActorUpdated(ActorId id) {
+  const Actor& a = actor(id);
+  std::vector<unsigned char>& meshed = impl_->meshed;
+  meshed.assign(a.meshes.size(), 0);
+  for (std::size_t l = 0; l < a.meshes.size(); ++l) meshed[l] = a.meshes[l] != nullptr;
+  impl_->update(id, a.capsules, a.surface_radii, a.poses, meshed);
+}
 
 void BulletBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest& request,
                                     DistanceResult& result) {

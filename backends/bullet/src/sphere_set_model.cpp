@@ -2,6 +2,7 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <cmath>
 #include <map>
 
 #include "hriprox/error.hpp"
@@ -36,6 +37,12 @@ std::vector<int> SphereSetModel::countsFor(const std::vector<std::string>& link_
   if (matches == 1)
     for (std::size_t i = 0; i < link_names.size(); ++i) counts[i] = match->links[i].second;
   return counts;
+}
+
+const std::vector<Sphere>* SphereSetModel::linkSpheres(std::string_view link) const {
+  for (const auto& [name, spheres] : link_spheres)
+    if (name == link) return &spheres;
+  return nullptr;
 }
 
 SphereSetModel loadSphereSetModel(const std::string& path) {
@@ -80,6 +87,34 @@ SphereSetModel loadSphereSetModel(const std::string& path) {
       g.links.emplace_back(link_name, count);
     }
     model.groups.push_back(std::move(g));
+  }
+  if (const YAML::Node fixed = root["link_spheres"]) {
+    if (!fixed.IsMap()) throw InputError(path, line(fixed), "link_spheres", "a mapping {link: [[x, y, z, r], ...]}");
+    for (const auto& link : fixed) {
+      const std::string link_name = link.first.as<std::string>();
+      const std::string field = "link_spheres/" + link_name;
+      if (!seen.contains(link_name))
+        throw InputError(path, line(link.first), field, "a link that 'actors' gives a count");
+      if (!link.second.IsSequence() || static_cast<int>(link.second.size()) != seen[link_name])
+        throw InputError(path, line(link.second), field,
+                         "a list of " + std::to_string(seen[link_name]) + " spheres (the link's count)");
+      std::vector<Sphere> spheres;
+      for (const auto& s : link.second) {
+        double v[4] = {0, 0, 0, 0};
+        bool ok = s.IsSequence() && s.size() == 4;
+        for (std::size_t k = 0; ok && k < 4; ++k) {
+          try {
+            v[k] = s[k].as<double>();
+          } catch (const YAML::Exception&) {
+            ok = false;
+          }
+          ok = ok && std::isfinite(v[k]) && std::fabs(v[k]) <= 1e6;
+        }
+        if (!ok || !(v[3] > 0.0)) throw InputError(path, line(s), field, "[x, y, z, r]: finite metres, r > 0");
+        spheres.push_back(Sphere{Eigen::Vector3d(v[0], v[1], v[2]), v[3]});
+      }
+      model.link_spheres.emplace_back(link_name, std::move(spheres));
+    }
   }
   return model;
 }

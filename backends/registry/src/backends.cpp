@@ -4,6 +4,7 @@
 #include "hriprox/error.hpp"
 #ifdef HRIPROX_HAVE_FCL
 #include "hriprox/fcl/fcl_backend.hpp"
+#include "hriprox/fcl/fcl_mesh_backend.hpp"
 #endif
 #ifdef HRIPROX_HAVE_BULLET
 #include "hriprox/bullet/bullet_backend.hpp"
@@ -14,7 +15,7 @@ namespace hriprox {
 std::vector<std::string> backendNames() {
   std::vector<std::string> names{"analytic"};
 #ifdef HRIPROX_HAVE_FCL
-  names.insert(names.end(), {"fcl", "fcl_broadphase"});
+  names.insert(names.end(), {"fcl", "fcl_broadphase", "fcl_mesh"});
 #endif
 #ifdef HRIPROX_HAVE_BULLET
   names.insert(names.end(), {"bullet", "bullet_2380", "bullet_1886"});
@@ -27,6 +28,7 @@ std::unique_ptr<ProximityBackend> makeBackend(std::string_view name, const Backe
 #ifdef HRIPROX_HAVE_FCL
   if (name == "fcl") return std::make_unique<FclBackend>(FclMode::Pairwise);
   if (name == "fcl_broadphase") return std::make_unique<FclBackend>(FclMode::BroadPhase);
+  if (name == "fcl_mesh") return std::make_unique<FclMeshBackend>();
 #endif
 #ifdef HRIPROX_HAVE_BULLET
   if (name == "bullet" || name == "bullet_2380" || name == "bullet_1886")

@@ -18,6 +18,7 @@
 
 #include "hriprox/geometry.hpp"
 #include "hriprox/signed_distance.hpp"
+#include "hriprox/volume/triangle_mesh.hpp"
 
 namespace hriprox {
 
@@ -153,10 +154,25 @@ class ProximityBackend {
   // dynamic radii; surface_radii (optional, same size) are the radii without the motion
   // term and default to the capsule radii. Invalid input (wrong count, non-finite value,
   // negative radius) throws InputError naming the link, and the actor keeps its last state.
+  // link_poses (optional, same size): the world pose of each link's own frame, the frame its
+  // mesh is given in; required while the actor has a mesh (see setLinkMesh), ignored otherwise.
   void updateActor(ActorId actor, std::span<const Capsule> capsules,
-                   std::span<const double> surface_radii = {});
+                   std::span<const double> surface_radii = {},
+                   std::span<const Eigen::Isometry3d> link_poses = {});
   std::span<const Capsule> capsules(ActorId actor) const;
   std::span<const double> surfaceRadii(ActorId actor) const;
+
+  // --- link meshes (optional) ---
+  // A link may carry its real surface beside its capsule: a triangle mesh in the link's own
+  // frame (m), placed every frame by the link pose given to updateActor. Backends that measure
+  // to meshes ("fcl_mesh") use it; the others ignore it. The motion term of the link (dynamic
+  // minus surface radius) inflates the mesh as it inflates the capsule. Null removes the mesh.
+  // Throws InputError for a mesh that fails volumes::validate. Until the next updateActor with
+  // poses, a newly meshed link sits at the identity pose.
+  void setLinkMesh(ActorId actor, std::uint32_t link, std::shared_ptr<const volumes::TriangleMesh> mesh);
+  const std::shared_ptr<const volumes::TriangleMesh>& linkMesh(ActorId actor, std::uint32_t link) const;
+  bool hasLinkMeshes(ActorId actor) const;
+  std::span<const Eigen::Isometry3d> linkPoses(ActorId actor) const;  // empty without meshes
 
   // --- query ---
   // Signed distances between the enabled links of actors a and b (a ≠ b). `result` is
@@ -175,6 +191,8 @@ class ProximityBackend {
     std::vector<unsigned char> enabled;  // per link (not vector<bool>: spans and speed)
     std::vector<Capsule> capsules;
     std::vector<double> surface_radii;
+    std::vector<std::shared_ptr<const volumes::TriangleMesh>> meshes;  // per link, may be null
+    std::vector<Eigen::Isometry3d> poses;  // per link while the actor has meshes, else empty
   };
   const Actor& actor(ActorId id) const;
 
@@ -183,6 +201,7 @@ class ProximityBackend {
   virtual void onActorRemoved(ActorId) {}
   virtual void onActorUpdated(ActorId) {}
   virtual void onLinkEnabledChanged(ActorId, std::uint32_t) {}
+  virtual void onLinkMeshChanged(ActorId, std::uint32_t) {}
   // Fill result.found/minimum, result.pairs (for PerPair/PerLink) and result.pair_tests:
   // fields a, b, distance, point_a, point_b, normal, normal_defined, s, t. The base class
   // then fills names and surface distances. Only enabled links; respect max_distance.

@@ -84,8 +84,11 @@ struct Bone {
   Eigen::Vector3d end = Eigen::Vector3d::Zero();  // ... to this point in the node's frame (m)
   int child = -1;              // node whose origin `end` is (`to:` in model files), -1 otherwise
   double surface_radius = 0;   // radius covering the link's surface (m)
+  // The link's real surface (model files' `mesh:`): a mesh file in the node's frame, as
+  // written in the model file (relative to it); empty when none. See io/bone_meshes.hpp.
+  std::string mesh;
   // The segment's start in the node's frame (m): the node's origin unless the capsule was
-  // fitted to the link's geometry. Last, so positional initialisation keeps its meaning.
+  // fitted to the link's geometry. After the first five, so positional initialisation keeps its meaning.
   Eigen::Vector3d start = Eigen::Vector3d::Zero();
 };
 

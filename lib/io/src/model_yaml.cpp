@@ -180,13 +180,15 @@ Skeleton parseModelYaml(const std::string& text, const std::string& source) {
     }
     for (const auto& [bn, bpath] : bone_nodes) {
       const yaml::Fields bf(bn, source, bpath, yaml::lineOf(bn));
-      bf.allowOnly({"name", "start", "to", "end", "radius"});
+      bf.allowOnly({"name", "start", "to", "end", "radius", "mesh"});
       PendingBone pending;
       pending.bone.node = index;
       pending.bone.name = bf.string("name", bone_nodes.size() == 1 ? node.name : "");
       if (pending.bone.name.empty()) bf.fail(bpath + ".name", bf.line(), "a name for each of several bones");
       pending.bone.surface_radius = bf.number("radius");
       if (pending.bone.surface_radius < 0) bf.fail(bpath + ".radius", bf.lineOfKey("radius"), "a radius >= 0 (m)");
+      pending.bone.mesh = bf.string("mesh", "");
+      if (bf.has("mesh") && pending.bone.mesh.empty()) bf.fail(bpath + ".mesh", bf.lineOfKey("mesh"), "a mesh file name");
       if (bf.has("to") == bf.has("end")) bf.fail(bpath, bf.line(), "exactly one of 'to' (a child node) or 'end' (a point)");
       if (bf.has("to")) pending.to = bf.string("to");
       else pending.bone.end = bf.vector3("end");
@@ -299,6 +301,7 @@ std::string writeModelYaml(const Skeleton& skel, const ModelComments& comments) 
         out << '\n';
       }
       out << "        radius: " << b->surface_radius << '\n';
+      if (!b->mesh.empty()) out << "        mesh: " << YAML::Node(b->mesh) << '\n';
     }
   }
   return out.str();

@@ -407,6 +407,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
     skeleton = std::move(sk);
   }
   spec.skeleton = skeleton;
+  spec.model_path = model;
   if (a.has("tracker")) readTracker(cx, a, *skeleton, spec.tracker);
   if (a.has("noise")) {
     Fields n = fieldsOf(cx, a.raw("noise"), a.keyPath("noise"));

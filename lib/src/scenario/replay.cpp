@@ -53,6 +53,7 @@ struct ReplayEngine::Impl {
     std::vector<NodeVelocity> command_nodes;
     std::vector<BoneVelocity> command_bones;
     double command_speed = 0.0;
+    std::vector<Eigen::Isometry3d> link_poses;  // per bone, its node's pose (for link meshes)
   };
   // The monitor's entries of one check: one per human (its closest pair), then, with
   // directed speed and separation, one per robot link and human (replay.hpp, step 2).
@@ -103,6 +104,7 @@ struct ReplayEngine::Impl {
 
   void measure(std::size_t i, double t);
   void ageCapsules(ActorState& st, double t);
+  void updateBackend(ActorState& st);
   void queryCheck(std::size_t k);
   void commandVelocities(std::size_t actor);
   void noteError(const char* what) {
@@ -241,10 +243,21 @@ void ReplayEngine::Impl::measure(std::size_t i, double t) {
   st.accepted_base = mf.base;
   // A frame dated before the replay's clock is as old as that difference.
   st.tracker.setDataAge(t - mf.time);
-  const auto b0 = Clock::now();
-  backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii());
-  in_backend += Clock::now() - b0;
+  updateBackend(st);
   st.status = status;
+}
+
+// The tracker's capsules to the backend; links that carry a mesh are placed by their node's
+// pose (the mesh's frame).
+void ReplayEngine::Impl::updateBackend(ActorState& st) {
+  const auto b0 = Clock::now();
+  if (backend->hasLinkMeshes(st.id)) {
+    const std::vector<Bone>& bones = st.tracker.skeleton().bones();
+    st.link_poses.resize(bones.size());
+    for (std::size_t b = 0; b < bones.size(); ++b) st.link_poses[b] = st.tracker.poses()[static_cast<std::size_t>(bones[b].node)];
+  }
+  backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii(), st.link_poses);
+  in_backend += Clock::now() - b0;
 }
 
 // Data age (dynamic_radius.hpp): the newest accepted frame is t − time() old, so its radii
@@ -253,9 +266,7 @@ void ReplayEngine::Impl::ageCapsules(ActorState& st, double t) {
   const double last = st.tracker.time();
   if (std::isnan(last)) return;
   st.tracker.setDataAge(t - last);
-  const auto b0 = Clock::now();
-  backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii());
-  in_backend += Clock::now() - b0;
+  updateBackend(st);
 }
 
 // The robot's commanded velocities (replay.hpp, step 2): the trajectory's rate at the motion

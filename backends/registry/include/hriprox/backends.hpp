@@ -12,7 +12,8 @@
 namespace hriprox {
 
 // Backend names: "analytic" (closed-form capsules), "fcl" (FCL capsules, pair by pair),
-// "fcl_broadphase" (FCL capsules, one dynamic AABB tree per actor), "bullet" (Bullet spheres,
+// "fcl_broadphase" (FCL capsules, one dynamic AABB tree per actor), "fcl_mesh" (links that carry
+// a mesh are FCL BVH models of it, the others capsules: the real surface), "bullet" (Bullet spheres,
 // every capsule covered by spheres_per_link spheres), "bullet_2380" and "bullet_1886" (Bullet
 // spheres with the per-link counts of models/spheres/martinez_salvador_2380.yaml (68 human +
 // 35 robot spheres) and balan_bone_1886.yaml (46 + 41)).
@@ -24,6 +25,8 @@ namespace hriprox {
 //   analytic           exact         1e-14     0         0                   1 capsule
 //   fcl                exact         5e-8      5e-7 m    0                   1 capsule
 //   fcl_broadphase     exact         5e-8      5e-7 m    0                   1 capsule
+//   fcl_mesh           exact         1e-14     0         0                   1 capsule or mesh
+//                      (links with a mesh: exact for the mesh, to 1e-9 m; see fcl_mesh_backend.hpp)
 //   bullet             conservative  1e-12     0         covering excess     spheres_per_link (4)
 //   bullet_2380        conservative  1e-12     0         covering excess     the model's count
 //   bullet_1886        conservative  1e-12     0         covering excess     the model's count

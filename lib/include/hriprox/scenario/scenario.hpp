@@ -25,6 +25,7 @@ struct ActorSpec {
   std::string name;
   ActorKind kind = ActorKind::Robot;
   std::shared_ptr<const Skeleton> skeleton;
+  std::string model_path;  // the file the skeleton was read from (its bones' `mesh:` are relative to it)
   // Fixed placement of the actor (its root's parent frame). Without a path it is the pose in
   // the world; with one it is relative to the path (e.g. the rotation that stands a Y-up
   // human in the Z-up world).

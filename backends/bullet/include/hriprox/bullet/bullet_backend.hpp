@@ -4,6 +4,9 @@
 // the capsule distance; for overlapping capsules it is an overlap (<= 0), though its depth is
 // the deepest sphere pair's and may be shallower than the capsules'; and it is below the
 // capsule distance by at most the two links' covering excess (coveringExcess()).
+// A link that carries its mesh (setLinkMesh) and whose sphere-set model lists mesh-fitted
+// spheres for it (link_spheres) uses those instead, placed by the link pose: then the sphere
+// distance is conservative against the mesh, below it by at most the model's stated excess.
 #pragma once
 
 #include <memory>
@@ -58,13 +61,15 @@ class BulletBackend final : public ProximityBackend {
   // Spheres covering each link of an actor (fixed at addActor).
   std::size_t sphereCount(ActorId actor) const;
   int sphereCount(ActorId actor, std::uint32_t link) const;
-  // R − r of the link's covering for its current capsule, metres.
+  // R − r of the link's covering for its current capsule, metres; +inf for a link on its
+  // mesh-fitted spheres (they hold the mesh, not the capsule).
   double coveringExcess(ActorId actor, std::uint32_t link) const;
 
  protected:
   void onActorAdded(ActorId id) override;
   void onActorRemoved(ActorId id) override;
   void onActorUpdated(ActorId id) override;
+  void onLinkMeshChanged(ActorId id, std::uint32_t link) override;
   void computeDistance(ActorId a, ActorId b, const DistanceRequest& request,
                        DistanceResult& result) override;
 

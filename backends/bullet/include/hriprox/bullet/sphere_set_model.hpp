@@ -3,8 +3,11 @@
 #pragma once
 
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
+
+#include "hriprox/geometry.hpp"
 
 namespace hriprox {
 
@@ -26,11 +29,18 @@ struct SphereSetModel {
   //   other names still gets the 18-link counts);
   // - any other link gets `fallback`.
   std::vector<int> countsFor(const std::vector<std::string>& link_names, int fallback) const;
+
+  // Spheres fixed in a link's own frame (the frame of its mesh), by link name, as `hriprox
+  // spheres` fits them to the link meshes (top-level `link_spheres:`); each listed link has as
+  // many as its count above. Bullet uses them for a link that carries its mesh.
+  std::vector<std::pair<std::string, std::vector<Sphere>>> link_spheres;
+  const std::vector<Sphere>* linkSpheres(std::string_view link) const;  // null when not listed
 };
 
 // Reads a model file. Throws InputError naming the file, line and key for anything else than:
 //   name: <text>
 //   actors: { <group>: { <link>: <integer spheres >= 1>, ... }, ... }
+//   link_spheres: { <link>: [[x, y, z, r], ...], ... }   (optional; metres, r > 0)
 // (other top-level keys, such as documentation, are allowed and ignored).
 SphereSetModel loadSphereSetModel(const std::string& path);
 
