@@ -48,7 +48,8 @@ TEST_P(RegistryBackend, UnknownNamesListTheKnownOnes) {
 TEST_P(RegistryBackend, AccuracyIsTheDocumentedTable) {
   const std::map<std::string, Accuracy> table{
       {"analytic", Accuracy::exact(1e-14)},           {"fcl", Accuracy::exact(5e-8, 5e-7)},
-      {"fcl_broadphase", Accuracy::exact(5e-8, 5e-7)}, {"bullet", Accuracy::conservative(1e-12)},
+      {"fcl_broadphase", Accuracy::exact(5e-8, 5e-7)}, {"fcl_mesh", Accuracy::exact(1e-14)},
+      {"bullet", Accuracy::conservative(1e-12)},
       {"bullet_2380", Accuracy::conservative(1e-12)},   {"bullet_1886", Accuracy::conservative(1e-12)}};
   ASSERT_TRUE(table.contains(GetParam())) << "a backend missing from the table";
   const Accuracy& expected = table.at(GetParam());

@@ -241,7 +241,8 @@ TEST_F(ReplayCli, DemoComparesBackendsAndWritesPerBackendFiles) {
   EXPECT_NE(r.output.find(kept), std::string::npos) << kept;
 }
 
-// The demo as `./tools/dev demo` runs it: the paper's assembly task with every backend. FCL
+// The demo as `./tools/dev demo` runs it: the paper's assembly task with every backend (but
+// fcl_mesh, which needs the meshes `hriprox compare` loads). FCL
 // must stop exactly when the analytic backend does, the sphere sets at least then (they are
 // conservative), and every backend leaves its files.
 TEST_F(ReplayCli, DemoOnTheAssemblyTaskWithEveryBackend) {
@@ -251,7 +252,9 @@ TEST_F(ReplayCli, DemoOnTheAssemblyTaskWithEveryBackend) {
   EXPECT_EQ(r.output.find("differ from"), std::string::npos) << r.output;
   for (const std::string& name : hriprox::backendNames()) {
     SCOPED_TRACE(name);
-    EXPECT_TRUE(fs::exists(out / name / "summary.json"));
+    // fcl_mesh needs the robot meshes, which the demo does not load: it is left out.
+    EXPECT_EQ(fs::exists(out / name / "summary.json"), name != "fcl_mesh");
+    if (name == "fcl_mesh") continue;
     if (name == "analytic") continue;
     const bool same = r.output.find(name + ": the same stop intervals as analytic") != std::string::npos;
     const bool containing = r.output.find(name + ": stop intervals containing those of analytic") != std::string::npos;
