@@ -122,8 +122,8 @@ Skeleton branchingTree() {
   e.joint.axis = Eigen::Vector3d::UnitX();
   e.mimic = {s.findCoordinate("a"), 2.0, 0.1};
   s.addNode(e);
-  s.addBone({"a", 1, {0, 1, 0}, 2, 0.1});
-  s.addBone({"d", 4, {0.5, 0, 0}, -1, 0.2});
+  s.addBone({"a", 1, {0, 1, 0}, 2, 0.1, ""});
+  s.addBone({"d", 4, {0.5, 0, 0}, -1, 0.2, ""});
   return s;
 }
 
