@@ -95,7 +95,7 @@ TEST_P(RegistryBackend, CountsPairTests) {
   }
   const std::size_t all = backend->primitiveCount(h) * backend->primitiveCount(r);
   const std::map<std::string, std::size_t> primitive_pairs{{"analytic", 144}, {"fcl", 144},
-                                                           {"fcl_broadphase", 144}, {"bullet", 18 * 8 * 16},
+                                                           {"fcl_broadphase", 144}, {"fcl_mesh", 144}, {"bullet", 18 * 8 * 16},
                                                            {"bullet_2380", 2380}, {"bullet_1886", 1886}};
   ASSERT_TRUE(primitive_pairs.contains(GetParam()));
   EXPECT_EQ(all, primitive_pairs.at(GetParam()));

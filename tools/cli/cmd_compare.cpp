@@ -96,7 +96,7 @@ void runCompare(const CompareArgs& args) {
   // The same motion with every radius at the link's surface radius, for the comparison with the
   // real surface (the motion term inflates every representation alike).
   auto static_sc = std::make_shared<scenario::Scenario>(*sc);
-  for (scenario::ActorSpec& a : static_sc->actors) a.tracker.radius = RadiusModel::Static;
+  for (scenario::ActorSpec& a : static_sc->actors) a.tracker.radius.model = RadiusModel::Static;
   const std::string mesh_dir = args.meshes.empty() ? defaultMeshDir() : args.meshes;
   std::size_t meshed_links = 0;
   std::string truth_note;
