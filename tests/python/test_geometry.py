@@ -149,3 +149,61 @@ def test_capsule():
         hriprox.Capsule([0, 0, 0], [0, 0, 1], -1)
     with pytest.raises(ValueError, match=r"b: expected 3 coordinates \(shape \(3,\)\), got \(2,\)"):
         hriprox.Capsule([0, 0, 0], [0, 1], 1)
+
+
+def inside(capsule, points, radii=0.0):
+    """How far the balls (centres `points`, radii `radii`) reach outside the capsule (m; <= 0
+    when every ball is inside): a centre's signed distance to the capsule plus its radius."""
+    n = len(points)
+    d = hriprox.distance(points, points, np.zeros(n), np.tile(capsule.a, (n, 1)), np.tile(capsule.b, (n, 1)),
+                         capsule.radius)["distance"]
+    return float(np.max(d + np.asarray(radii)))
+
+
+def test_fit_capsule_of_points_on_a_sphere_is_the_sphere():
+    k = np.arange(400) + 0.5
+    polar, azimuth = np.arccos(1 - 2 * k / 400), np.pi * (1 + 5 ** 0.5) * k
+    centre, radius = np.array([1.0, -2.0, 0.5]), 0.3
+    points = centre + radius * np.stack([np.cos(azimuth) * np.sin(polar), np.sin(azimuth) * np.sin(polar),
+                                         np.cos(polar)], axis=1)
+    c = hriprox.fit_capsule(points)
+    assert inside(c, points) <= 1e-12
+    sphere = 4.0 / 3.0 * np.pi * radius ** 3
+    assert c.volume <= sphere * (1 + 1e-9)      # never worse than the enclosing sphere (to rounding)
+    assert c.volume >= sphere * (1 - 1e-2)      # and 400 points spread evenly leave little room
+
+
+def test_fit_capsule_finds_a_tilted_rod_and_holds_balls():
+    rng = np.random.default_rng(3)
+    axis = rng.normal(size=3)
+    axis /= np.linalg.norm(axis)
+    side = np.cross(axis, [1.0, 0.0, 0.0])
+    side /= np.linalg.norm(side)
+    up = np.cross(axis, side)
+    angles = np.linspace(0, 2 * np.pi, 24, endpoint=False)
+    rim = 0.04 * (np.outer(np.cos(angles), side) + np.outer(np.sin(angles), up))
+    base = np.array([0.2, 0.1, -0.3])
+    points = np.concatenate([base + rim + t * axis for t in np.linspace(0.0, 0.8, 9)])
+    c = hriprox.fit_capsule(points)
+    assert inside(c, points) <= 1e-12
+    direction = (c.b - c.a) / np.linalg.norm(c.b - c.a)
+    assert abs(abs(direction @ axis) - 1.0) < 1e-6   # the rod's own axis
+    assert c.radius < 0.041                          # the rim, not a sphere around the rod
+    radii = np.full(len(points), 0.01)
+    fat = hriprox.fit_capsule(points, radii)
+    assert inside(fat, points, radii) <= 1e-12
+    assert fat.radius > c.radius
+    one = hriprox.fit_capsule(np.array([[1.0, 2.0, 3.0]]), 0.25)  # a ball fits itself
+    np.testing.assert_allclose(one.a, [1.0, 2.0, 3.0], atol=1e-12)
+    assert abs(one.radius - 0.25) < 1e-12 and one.length < 1e-12
+
+
+def test_fit_capsule_errors():
+    with pytest.raises(hriprox.InputError):
+        hriprox.fit_capsule(np.zeros((0, 3)))
+    with pytest.raises(hriprox.InputError):
+        hriprox.fit_capsule(np.array([[0.0, np.nan, 0.0]]))
+    with pytest.raises(hriprox.InputError):
+        hriprox.fit_capsule(np.zeros((2, 3)), -1.0)
+    with pytest.raises(ValueError, match="points"):
+        hriprox.fit_capsule(np.zeros((4, 2)))

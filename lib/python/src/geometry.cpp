@@ -12,6 +12,7 @@
 #include "hriprox/backends.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/signed_distance.hpp"
+#include "hriprox/volume/capsule_fit.hpp"
 
 namespace hriprox::python {
 namespace {
@@ -33,6 +34,24 @@ void checkCapsule(const Capsule& c, std::size_t i, const char* which) {
   if (!isValid(c))
     throw InputError("", 0, std::string(which) + "[" + std::to_string(i) + "]",
                      "finite coordinates within 1e50 m and a radius >= 0");
+}
+
+// The smallest capsule holding points (radii None) or balls (centres with radii).
+Capsule fitCapsule(py::handle points_in, py::handle radii_in, int directions, int refine) {
+  const Rows p = rowsOf(points_in, "points", 3, "3");
+  volumes::CapsuleFitOptions options;
+  options.directions = directions;
+  options.refine = refine;
+  if (!(directions >= 1)) throw InputError("", 0, "directions", "at least one direction");
+  if (!(refine >= 0)) throw InputError("", 0, "refine", "a number of lines >= 0");
+  std::vector<Sphere> balls(p.rows);
+  const Doubles r = radii_in.is_none() ? Doubles() : vectorOf(radii_in, "radii", p.rows, true);
+  for (std::size_t i = 0; i < p.rows; ++i) {
+    const auto row = p.row(i, 3);
+    balls[i] = {{row[0], row[1], row[2]}, radii_in.is_none() ? 0.0 : r.data()[i]};
+  }
+  py::gil_scoped_release release;
+  return volumes::fitMinimumCapsule(std::span<const Sphere>(balls), options);
 }
 
 py::dict distance(py::handle a_in, py::handle b_in, py::handle ra_in, py::handle c_in, py::handle d_in,
@@ -163,6 +182,15 @@ void bindGeometry(py::module_& m) {
           << ", " << c.b.z() << "], radius=" << c.radius << ")";
         return s.str();
       });
+
+  m.def("fit_capsule", &fitCapsule, py::arg("points"), py::arg("radii") = py::none(), py::kw_only(),
+        py::arg("directions") = 2000, py::arg("refine") = 6,
+        R"(The smallest capsule (free axis) holding every point of `points` (N, 3), or with `radii`
+(N,) or a scalar, every ball of those centres and radii (metres): what `hriprox fit` fits to
+a link's geometry (hriprox/volume/capsule_fit.hpp). directions: the global stage's directions
+over the half sphere; refine: the best distinct lines refined locally. Every input point or
+ball lies inside the returned Capsule exactly (up to the rounding of one distance). An empty
+or non-finite input or a negative radius raises InputError. Releases the GIL.)");
 
   m.def("distance", &distance, py::arg("a"), py::arg("b"), py::arg("ra"), py::arg("c"), py::arg("d"), py::arg("rb"),
         py::kw_only(), py::arg("backend") = "analytic", py::arg("witnesses") = true,
