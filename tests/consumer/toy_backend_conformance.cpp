@@ -25,18 +25,7 @@ class BruteForceBackend final : public hriprox::ProximityBackend {
     for (std::uint32_t i = 0; i < first.capsules.size(); ++i)
       for (std::uint32_t j = 0; j < second.capsules.size(); ++j) {
         if (!first.enabled[i] || !second.enabled[j]) continue;
-        const hriprox::SignedDistance d = hriprox::signedDistance(first.capsules[i], second.capsules[j]);
-        hriprox::PairDistance p;
-        p.a = {a, i};
-        p.b = {b, j};
-        p.distance = d.distance;
-        p.point_a = d.point_a;
-        p.point_b = d.point_b;
-        p.normal = d.normal;
-        p.normal_defined = d.normal_defined;
-        p.s = d.s;
-        p.t = d.t;
-        pairs.add(p);
+        pairs.add(hriprox::pairDistance({a, i}, {b, j}, hriprox::signedDistance(first.capsules[i], second.capsules[j])));
         ++result.pair_tests;
       }
     pairs.finish();

@@ -332,14 +332,7 @@ void FclMeshBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest
       p = swapped(meshCapsule(lb, B.poses[c.j], la, ca));
       p.t = closestParameter(cb.segment(), p.point_b);
     } else {
-      const SignedDistance e = signedDistance(ca, cb);
-      p.distance = e.distance;
-      p.point_a = e.point_a;
-      p.point_b = e.point_b;
-      p.normal = e.normal;
-      p.normal_defined = e.normal_defined;
-      p.s = e.s;
-      p.t = e.t;
+      p = pairDistance({a, c.i}, {b, c.j}, signedDistance(ca, cb));
     }
     ++tests;
     p.a = {a, c.i};

@@ -78,18 +78,7 @@ class BruteForceReference final : public ProximityBackend {
     for (std::uint32_t i = 0; i < A.capsules.size(); ++i)
       for (std::uint32_t j = 0; j < B.capsules.size(); ++j) {
         if (!A.enabled[i] || !B.enabled[j]) continue;
-        const SignedDistance d = signedDistance(A.capsules[i], B.capsules[j]);
-        PairDistance p;
-        p.a = {a, i};
-        p.b = {b, j};
-        p.distance = d.distance;
-        p.point_a = d.point_a;
-        p.point_b = d.point_b;
-        p.normal = d.normal;
-        p.normal_defined = d.normal_defined;
-        p.s = d.s;
-        p.t = d.t;
-        acc.add(p);
+        acc.add(pairDistance({a, i}, {b, j}, signedDistance(A.capsules[i], B.capsules[j])));
         ++result.pair_tests;
       }
     acc.finish();
