@@ -6,8 +6,10 @@
 # Only the totals are published; the split over the links is ours. Each actor's spheres were
 # handed out one at a time to the link with the largest covering excess (below), at the
 # nominal link lengths and surface radii of models/human/gypsy18.yaml and
-# models/robots/pa10.yaml, then made left/right symmetric; so the counts minimise the largest
-# excess of each actor.
+# models/robots/pa10_bone_bound.yaml (the robot's values below), then made left/right
+# symmetric; so the counts minimise the largest excess of each actor on those bones. On the
+# mesh-fitted bones of models/robots/pa10.yaml the same robot counts give a largest nominal
+# excess of 19.5 mm.
 #
 # Placement (the same for every link, recomputed every frame from the link's capsule with its
 # dynamic radius r and core length L; hriprox/bullet/sphere_covering.hpp): k spheres of one

@@ -128,11 +128,15 @@ TEST(SphereSetModels, PublishedSphereCounts) {
 // The largest nominal excess each model file quotes, on the real model files at rest.
 TEST(SphereSetModels, NominalExcessOfTheModelFiles) {
   const std::string models = HRIPROX_SOURCE_DIR "/models/";
-  for (const auto& [name, human_mm, robot_mm] :
-       {std::tuple{"bullet_2380", 16.2, 4.7}, std::tuple{"bullet_1886", 39.1, 3.2}}) {
+  // The robot's values are quoted for the bone-bound bones the counts were balanced on and
+  // for the mesh-fitted bones of pa10.yaml.
+  for (const auto& [name, human_mm, robot_mm, fitted_mm] :
+       {std::tuple{"bullet_2380", 16.2, 4.7, 19.5}, std::tuple{"bullet_1886", 39.1, 3.2, 8.0}}) {
     auto backend = makeBackend(name);
     const auto& bullet = dynamic_cast<const BulletBackend&>(*backend);
-    for (const auto& [file, quoted_mm] : {std::pair{"human/gypsy18.yaml", human_mm}, std::pair{"robots/pa10.yaml", robot_mm}}) {
+    for (const auto& [file, quoted_mm] : {std::pair{"human/gypsy18.yaml", human_mm},
+                                          std::pair{"robots/pa10_bone_bound.yaml", robot_mm},
+                                          std::pair{"robots/pa10.yaml", fitted_mm}}) {
       const Skeleton s = io::loadSkeleton(models + file);
       std::vector<double> q(s.coordinateCount(), 0.0);
       std::vector<Eigen::Isometry3d> poses(s.nodes().size());

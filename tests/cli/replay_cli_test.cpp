@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -242,14 +243,16 @@ TEST_F(ReplayCli, DemoComparesBackendsAndWritesPerBackendFiles) {
 }
 
 // The demo as `./tools/dev demo` runs it: the paper's assembly task with every backend (but
-// fcl_mesh, which needs the meshes `hriprox compare` loads). FCL
-// must stop exactly when the analytic backend does, the sphere sets at least then (they are
-// conservative), and every backend leaves its files.
+// fcl_mesh, which needs the meshes `hriprox compare` loads). FCL must stop exactly when the
+// analytic backend does. The sphere sets are conservative, so their first stop comes no later;
+// robot1 pauses while stopped (closed loop), so after that their paths, and stops, differ.
+// Every backend leaves its files.
 TEST_F(ReplayCli, DemoOnTheAssemblyTaskWithEveryBackend) {
   const fs::path out = dir_ / "demo_assembly";
   const CommandRun r = runCli("demo --no-plots --out '" + out.string() + "'");
   ASSERT_EQ(r.status, 0) << r.output;
   EXPECT_EQ(r.output.find("differ from"), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("s after analytic's"), std::string::npos) << r.output;
   for (const std::string& name : hriprox::backendNames()) {
     SCOPED_TRACE(name);
     // fcl_mesh needs the robot meshes, which the demo does not load: it is left out.
@@ -257,11 +260,12 @@ TEST_F(ReplayCli, DemoOnTheAssemblyTaskWithEveryBackend) {
     if (name == "fcl_mesh") continue;
     if (name == "analytic") continue;
     const bool same = r.output.find(name + ": the same stop intervals as analytic") != std::string::npos;
-    const bool containing = r.output.find(name + ": stop intervals containing those of analytic") != std::string::npos;
+    const bool no_later =
+        std::regex_search(r.output, std::regex(name + ": first stop (at the same frame as|[0-9.]+ s before) analytic's"));
     if (name.rfind("fcl", 0) == 0)
       EXPECT_TRUE(same) << r.output;
     else
-      EXPECT_TRUE(same || containing) << r.output;
+      EXPECT_TRUE(same || no_later) << r.output;
   }
 }
 

@@ -47,10 +47,11 @@ int main() {
   const bool ok = std::abs(kernel - 10.1) < 1e-12 && std::abs(analytic - 10.1) < 1e-12 &&
                   std::abs(registry - 10.1) < 1e-12;
 
-  // The PA-10 upright at q = 0: its bones are capsules on the z axis (pa10.yaml: base 0-0.2 m
-  // radius 0.115, S1 0.2-0.315 m radius 0.1482, S2 0.315-0.595 m radius 0.0977, S3 0.595-0.765 m
-  // radius 0.113, ...). A ball of radius 0.1 m at (1, 0, 0.5) is nearest to S1, whose axis
-  // ends 0.185 m below the ball's height: hypot(1, 0.185) - 0.1482 - 0.1 = 0.76877 m.
+  // The PA-10 upright at q = 0, its bones fitted to the link meshes (pa10.yaml). A ball of radius
+  // 0.1 m at (1, 0, 0.5) is nearest to S1, a capsule of radius 0.1407 across the shoulder from
+  // (-0.02371, -0.00636, 0.2836) to (0.01898, 0.00508, 0.28312) (S1's origin is 0.2 m up); the
+  // nearest axis point is that end: hypot(1 - 0.01898, 0.00508, 0.5 - 0.28312) - 0.1407 - 0.1 =
+  // 0.76402 m.
   auto pa10 = std::make_shared<const hriprox::Skeleton>(hriprox::io::loadSkeleton(MODELS_DIR "/robots/pa10.yaml"));
   hriprox::ProximityService service(hriprox::makeBackend("analytic"));
   const hriprox::RobotId robot = service.addRobot("pa10", pa10);
@@ -59,6 +60,6 @@ int main() {
   const hriprox::ClearanceResult c = service.clearance(robot, q);
   const std::string link(c.closest.name_a);
   std::printf("PA-10 at q = 0 vs ball: %.9f m from link %s\n", c.distance, link.c_str());
-  const bool service_ok = c.found && link == "S1" && std::abs(c.distance - (std::hypot(1.0, 0.185) - 0.1482 - 0.1)) < 1e-12;
+  const bool service_ok = c.found && link == "S1" && std::abs(c.distance - (std::hypot(1.0 - 0.01898, 0.00508, 0.5 - 0.28312) - 0.1407 - 0.1)) < 1e-12;
   return ok && service_ok ? 0 : 1;
 }

@@ -1,5 +1,5 @@
 // A planner outside hriprox: the installed hriprox::ompl adapter checks PA-10 states against a
-// ball through OMPL's SpaceInformation. Exit status 0 when the upright arm (clearance 0.769 m,
+// ball through OMPL's SpaceInformation. Exit status 0 when the upright arm (clearance 0.764 m,
 // see main.cpp) is valid under a 0.5 m margin, invalid under a 0.8 m margin, and a state
 // outside the joint limits is refused.
 #include <hriprox/backends.hpp>

@@ -49,7 +49,7 @@ TEST_F(Cli, ModelJsonOfPa10) {
   EXPECT_EQ(j["nodes"][1]["joint"]["type"], "revolute");
   EXPECT_NEAR(j["nodes"][1]["joint"]["coordinates"][0]["upper"].get<double>(), 177 * 3.141592653589793 / 180, 1e-15);
   EXPECT_EQ(j["bones"].size(), 8u);
-  EXPECT_EQ(j["bones"][7]["surface_radius"], 0.0428);
+  EXPECT_EQ(j["bones"][7]["surface_radius"], 0.04304);  // W2 fitted to J7.stl and the fingers
 }
 
 TEST_F(Cli, ModelTableOfPandaAndBvh) {

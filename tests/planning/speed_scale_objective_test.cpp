@@ -155,7 +155,7 @@ TEST(SpeedScaleObjective, PrefersPathsThatKeepTheRobotFast) {
   EXPECT_LT(detour_time, swing_time);
   // The README's figures, at its precision.
   EXPECT_NEAR(swing_length, 3.142, 5e-4);
-  EXPECT_NEAR(swing_time, 13.835, 5e-4);
+  EXPECT_NEAR(swing_time, 11.023, 5e-4);
   EXPECT_NEAR(detour_length, 3.425, 5e-4);
   EXPECT_NEAR(detour_time, 3.425, 5e-4);
 }

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "hriprox/backends.hpp"
+#include "hriprox/io/model_file.hpp"
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/scenario/replay.hpp"
 
@@ -158,6 +159,39 @@ TEST_F(AssemblyReplay, SphereSetStopsContainTheAnalyticOnes) {
     }
   }
   if (tested == 0) GTEST_SKIP() << "built without Bullet";
+}
+
+// The README's demo figures (analytic, closed loop), with the PA-10's capsules fitted to its
+// link meshes (pa10.yaml) and with the earlier bone-bound ones (pa10_bone_bound.yaml).
+TEST_F(AssemblyReplay, DemoStopsWithFittedAndBoneBoundCapsules) {
+  struct Expected {
+    std::vector<std::pair<double, double>> stops;  // s, to the frame
+    double min_distance;                           // m, to 5e-4
+    double at;                                     // s
+  };
+  const auto check = [](const ReplayResult& r, const Expected& e) {
+    const std::vector<StopInterval> stops = taskStops(r);
+    ASSERT_EQ(stops.size(), e.stops.size());
+    for (std::size_t k = 0; k < stops.size(); ++k) {
+      EXPECT_NEAR(stops[k].start, e.stops[k].first, 1e-6) << k;
+      EXPECT_NEAR(stops[k].end, e.stops[k].second, 1e-6) << k;
+    }
+    double best = INFINITY, at = 0.0;
+    for (std::size_t f = 0; f < r.frameCount(); ++f)
+      if (r.monitor(f, 0).distance < best) {
+        best = r.monitor(f, 0).distance;
+        at = r.frames[f].time;
+      }
+    EXPECT_NEAR(best, e.min_distance, 5e-4);
+    EXPECT_NEAR(at, e.at, 1e-6);
+  };
+  check(*analytic_, {{{56.70, 58.35}, {58.70, 60.35}, {60.70, 66.35}}, 0.485, 62.70});
+  auto bone_bound = std::make_shared<Scenario>(*scenario_);
+  const auto arm = std::make_shared<const Skeleton>(
+      io::loadSkeleton(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10_bone_bound.yaml"));
+  for (ActorSpec& a : bone_bound->actors)
+    if (a.kind == ActorKind::Robot) a.skeleton = arm;
+  check(replayScenario(bone_bound, makeBackend("analytic")), {{{52.90, 66.20}}, 0.488, 52.90});
 }
 
 }  // namespace

@@ -40,10 +40,10 @@ TEST(MissedContacts, AssemblyTask) {
     std::size_t missed;
     double stop_s;  // to 0.05 s (the monitor's period)
   };
-  const Row rows[] = {{RadiusModel::Static, 3, 11.7},
-                      {RadiusModel::Paper, 0, 13.6},
-                      {RadiusModel::Conservative, 0, 13.65},
-                      {RadiusModel::Reachable, 0, 54.25}};
+  const Row rows[] = {{RadiusModel::Static, 18, 5.1},
+                      {RadiusModel::Paper, 0, 9.8},
+                      {RadiusModel::Conservative, 0, 9.8},
+                      {RadiusModel::Reachable, 0, 53.5}};
   // One truth run serves every model; the convenience overload runs both and agrees.
   const scenario::ReplayResult truth = scenario::replayTruth(*sc, 0.01, [] { return makeBackend("analytic"); });
   for (const Row& row : rows) {
@@ -54,8 +54,8 @@ TEST(MissedContacts, AssemblyTask) {
     SCOPED_TRACE(std::string(toString(row.model)));
     EXPECT_EQ(m.instants, 10001u);  // 100 s at 100 fps, both ends
     // The human does come within the threshold: the test is not vacuous.
-    EXPECT_EQ(m.below, 821u);
-    EXPECT_NEAR(m.min_true_distance, 0.392, 5e-4);
+    EXPECT_EQ(m.below, 57u);
+    EXPECT_NEAR(m.min_true_distance, 0.476, 5e-4);
     EXPECT_EQ(m.missed, row.missed) << "first at " << m.first_missed_time << " s";
     EXPECT_NEAR(m.stop_time, row.stop_s, 0.025);
   }
@@ -63,7 +63,7 @@ TEST(MissedContacts, AssemblyTask) {
   o.monitor_period = 0.05;
   const scenario::MissedContacts both = scenario::missedContacts(*sc, o, [] { return makeBackend("analytic"); });
   EXPECT_EQ(both.missed, 0u);
-  EXPECT_NEAR(both.stop_time, 13.6, 0.025);
+  EXPECT_NEAR(both.stop_time, 9.8, 0.025);
   // A truth of another rate is refused.
   o.truth_period = 0.02;
   EXPECT_THROW(scenario::missedContacts(*sc, truth, o, [] { return makeBackend("analytic"); }), InputError);

@@ -93,16 +93,16 @@ TEST(SpeedScalingDemo, StopOnlyAgainstScaling) {
     EXPECT_NEAR(r.slowed, slowed, 1e-6);
     EXPECT_NEAR(r.min_distance, d, 5e-4);
   };
-  expect(assembly[0], 87.40, 13.35, 0.0, 0.488);
-  expect(assembly[1], 93.15, 19.10, 0.0, 0.635);
-  expect(assembly[2], 93.15, 19.10, 0.0, 0.635);
-  expect(assembly[3], 93.15, 19.10, 0.0, 0.635);
-  EXPECT_EQ(assembly[0].violations, 75);
-  expect(approach[0], 15.55, 0.05, 0.0, 0.653);
-  expect(approach[1], 21.50, 6.00, 0.0, 0.658);
-  expect(approach[2], 17.65, 1.25, 2.80, 0.604);
-  expect(approach[3], 18.75, 0.05, 6.40, 0.658);
-  EXPECT_EQ(approach[0].violations, 23);
+  expect(assembly[0], 83.05, 9.00, 0.0, 0.485);
+  expect(assembly[1], 89.50, 15.45, 0.0, 0.602);
+  expect(assembly[2], 89.50, 15.45, 0.0, 0.602);
+  expect(assembly[3], 89.50, 15.45, 0.05, 0.602);
+  EXPECT_EQ(assembly[0].violations, 117);
+  expect(approach[0], 15.55, 0.05, 0.0, 0.667);
+  expect(approach[1], 21.25, 5.75, 0.0, 0.662);
+  expect(approach[2], 15.95, 0.05, 2.70, 0.668);
+  expect(approach[3], 18.35, 0.70, 4.60, 0.645);
+  EXPECT_EQ(approach[0].violations, 14);
 }
 
 }  // namespace

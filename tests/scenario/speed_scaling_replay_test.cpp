@@ -52,40 +52,57 @@ const ScaledRun& scaledRun() {
   return r;
 }
 
-TEST(SpeedScalingReplay, TrajectoryTimeAdvancesAtTheScaleAndSpKeeps) {
-  const ScaledRun& run = scaledRun();
+struct ClosedLoopCounts {
+  std::size_t moving = 0, slowed = 0, stopped = 0;
+};
+
+// Every frame of a scaled closed-loop run: the trajectory advanced by period × scale, the zone
+// follows the state and the scale, a stop has scale 0, and a moving robot keeps S_p.
+ClosedLoopCounts checkClosedLoop(const ScaledRun& run) {
   const ReplayResult& r = run.result;
   const SpeedSeparation sp;
-  ASSERT_EQ(r.monitor_names[0], "robot");
-  std::size_t moving = 0, slowed = 0, stopped = 0;
+  EXPECT_EQ(r.monitor_names[0], "robot");
+  ClosedLoopCounts n;
   double least_room = 1e9;
   for (std::size_t f = 0; f < r.frameCount(); ++f) {
     const MonitorRecord& m = r.monitor(f, 0);
     // Closed loop: the trajectory advanced by period × scale.
-    ASSERT_NEAR(run.motion_time[f + 1] - run.motion_time[f], r.period * m.speed_scale, 1e-12) << f;
-    ASSERT_EQ(m.zone, m.state == MonitorState::Stop ? Zone::Stop : m.speed_scale < 1.0 ? Zone::Slow : Zone::Full)
+    EXPECT_NEAR(run.motion_time[f + 1] - run.motion_time[f], r.period * m.speed_scale, 1e-12) << f;
+    EXPECT_EQ(m.zone, m.state == MonitorState::Stop ? Zone::Stop : m.speed_scale < 1.0 ? Zone::Slow : Zone::Full)
         << f;
     if (m.state == MonitorState::Stop) {
-      ASSERT_EQ(m.speed_scale, 0.0) << f;
-      ++stopped;
+      EXPECT_EQ(m.speed_scale, 0.0) << f;
+      ++n.stopped;
       continue;
     }
-    ASSERT_GE(m.speed_scale, 0.1) << f;  // never below creep while moving
+    EXPECT_GE(m.speed_scale, 0.1) << f;  // never below creep while moving
     // The invariant: the distance of the binding pair (the robot link whose scale is the
     // smallest) is at least S_p of the speed that link was given toward the human, and so is
     // every other link's (each allows at least this scale).
-    ASSERT_LE(m.distance, m.binding_distance) << f;
+    EXPECT_LE(m.distance, m.binding_distance) << f;
     const double room = m.binding_distance - protectiveSeparation(sp, m.speed_scale * m.robot_speed);
-    ASSERT_GE(room, -1e-12) << f << ": d " << m.distance << " s " << m.speed_scale << " v " << m.robot_speed;
+    EXPECT_GE(room, -1e-12) << f << ": d " << m.distance << " s " << m.speed_scale << " v " << m.robot_speed;
     least_room = std::min(least_room, room);
-    ++moving;
-    if (m.speed_scale < 1.0) ++slowed;
+    ++n.moving;
+    if (m.speed_scale < 1.0) ++n.slowed;
   }
-  std::printf("%zu frames moving (%zu slowed), %zu stopped; least room above S_p(s v_r) %.4f m\n", moving, slowed,
-              stopped, least_room);
-  EXPECT_GT(slowed, 20u);  // the operator does slow the robot down
-  EXPECT_GT(stopped, 10u);
-  EXPECT_GT(moving, 200u);
+  std::printf("%zu frames moving (%zu slowed), %zu stopped; least room above S_p(s v_r) %.4f m\n", n.moving,
+              n.slowed, n.stopped, least_room);
+  return n;
+}
+
+TEST(SpeedScalingReplay, TrajectoryTimeAdvancesAtTheScaleAndSpKeeps) {
+  // Directed v_r: the operator slows the robot down and it never stops after warming up.
+  const ClosedLoopCounts directed = checkClosedLoop(scaledRun());
+  EXPECT_GT(directed.slowed, 20u);
+  EXPECT_GT(directed.moving, 200u);
+  // The fastest link's speed (conservative) also stops it: the motion clock halts there.
+  auto magnitude = scaledApproach();
+  magnitude->monitor.robot_speed = RobotSpeed::Magnitude;
+  const ClosedLoopCounts fastest = checkClosedLoop(replay(magnitude));
+  EXPECT_GT(fastest.stopped, 10u);
+  EXPECT_GT(fastest.slowed, 20u);
+  EXPECT_GT(fastest.moving, 200u);
 }
 
 // The directed speed the monitor got is the velocity, at full override, of the robot's point at
@@ -127,6 +144,7 @@ TEST(SpeedScalingReplay, DirectedSpeedIsTheWitnessPointsVelocity) {
               worst, fastest);
   EXPECT_GT(checked, 250u);
   EXPECT_GT(fastest, 0.3);
+  EXPECT_NEAR(worst, 3.5e-4, 0.05e-4);  // the README's figure, at its precision
 }
 
 TEST(SpeedScalingReplay, FramesAndEventsCarryTheScaleAndZone) {

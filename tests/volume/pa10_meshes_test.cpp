@@ -47,7 +47,7 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
   const std::string data = derived + "/..";
   const auto table = readTable(data);
   ASSERT_EQ(table.size(), 8u);
-  // Bone ends of models/robots/pa10.yaml (PA10.body translations), in each link's frame.
+  // Bone ends of models/robots/pa10_bone_bound.yaml (PA10.body translations), in each link's frame.
   const std::map<std::string, Eigen::Vector3d> bone_end = {
       {"base", {0, 0, 0.2}}, {"S1", {0, 0, 0.115}}, {"S2", {0, 0, 0.28}}, {"S3", {0, 0, 0.17}},
       {"E1", {0, 0, 0.25}},  {"E2", {-0.0025, 0, 0.25}}, {"W1", {0, 0, 0.08}}, {"W2", {0, 0, 0.16}}};
@@ -87,14 +87,14 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
   }
 }
 
-// The bones of models/robots/pa10_fitted.yaml are fitted to these meshes (`hriprox fit`): each
+// The bones of models/robots/pa10.yaml are fitted to these meshes (`hriprox fit`): each
 // holds every vertex of its link (W2 also the fingers at both ends and the middle of their
 // travel), is within 1 % of the smallest capsule a dense search of 2000 directions finds (in
 // practice below it: the search polishes only the axis point), and is smaller than the link's
 // enclosing sphere (the bone-bound S1 was not: 16 415 against 15 733 cm³).
 TEST(Pa10Meshes, ShippedBonesAreFittedCapsulesHoldingEveryVertex) {
   HRIPROX_DATA_OR_SKIP(derived, "pa10-derived");
-  const Skeleton robot = io::readModelYaml(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10_fitted.yaml");
+  const Skeleton robot = io::readModelYaml(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml");
   const std::string dir = derived + "/choreonoid_stl/";
   double total = 0;
   for (const auto& link : volumes::kPa10Links) {

@@ -65,7 +65,7 @@ TEST(VolumesCli, JsonShapesHoldEveryVertex) {
     EXPECT_NEAR(l.at("ratio_pct").get<double>(), 100.0 * (sph - ssl_cm3) / sph, 1e-9);
     EXPECT_LE(l.at("real_cm3").get<double>(), l.at("real_sum_cm3").get<double>() + 1e-9);
     EXPECT_GT(ssl_cm3, l["real_cm3"].get<double>());
-    // The fitted SSL (models/robots/pa10_fitted.yaml) holds every vertex of its link, and on the
+    // The fitted SSL (models/robots/pa10.yaml) holds every vertex of its link, and on the
     // links of Table 1 it is below the enclosing sphere and at most the bone-bound SSL (+ the
     // fitted model's 1e-5 m rounding).
     const Capsule fitted{vec(l["ssl_fitted"]["a"]), vec(l["ssl_fitted"]["b"]), l["ssl_fitted"]["r"].get<double>()};

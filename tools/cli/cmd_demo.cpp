@@ -66,6 +66,35 @@ bool same(const std::vector<scenario::StopInterval>& a, const std::vector<scenar
   return true;
 }
 
+// Does a stop hold a monitored robot's motion (closed loop)? Then two backends see the same
+// frames only up to the first stop of either, and only that stop can be compared.
+bool closedLoop(const scenario::Scenario& sc) {
+  return std::any_of(sc.checks.begin(), sc.checks.end(), [](const scenario::Check& c) { return c.pause_when_stopped; });
+}
+
+// How a backend's stops relate to the reference backend's, as the line the demo prints. A
+// conservative backend (distances never larger) stops no later on the same frames: in an open
+// loop every reference interval then lies inside one of its own; in a closed loop only its
+// first stop can be compared, and it begins no later.
+std::string relation(const std::vector<scenario::StopInterval>& stops,
+                     const std::vector<scenario::StopInterval>& reference, const std::string& ref_name,
+                     bool closed_loop) {
+  if (same(stops, reference)) return "the same stop intervals as " + ref_name;
+  if (!closed_loop || stops.empty() || reference.empty())
+    return (contains(stops, reference) ? "stop intervals containing those of " : "stop intervals that differ from ") + ref_name;
+  const double lead = reference.front().start - stops.front().start;
+  char text[256];
+  if (lead > 0.0)
+    std::snprintf(text, sizeof text, "first stop %.2f s before %s's; the robot then pauses (closed loop), so later stops follow its own path",
+                  lead, ref_name.c_str());
+  else if (lead == 0.0)
+    std::snprintf(text, sizeof text, "first stop at the same frame as %s's; later stops differ (closed loop: the paths differ after it)",
+                  ref_name.c_str());
+  else
+    std::snprintf(text, sizeof text, "first stop %.2f s after %s's", -lead, ref_name.c_str());
+  return text;
+}
+
 // What the demo prints, kept so that it is also written to <out>/demo.txt.
 struct Report {
   std::string text;
@@ -133,10 +162,7 @@ void runDemo(const DemoArgs& args) {
       reference = stops;
       have_reference = true;
     } else {
-      const char* relation = same(stops, reference)           ? "the same stop intervals as"
-                             : contains(stops, reference)     ? "stop intervals containing those of"
-                                                              : "stop intervals that differ from";
-      notes.push_back(name + ": " + relation + " " + backends.front());
+      notes.push_back(name + ": " + relation(stops, reference, backends.front(), closedLoop(*sc)));
     }
   }
   report.print("\n");

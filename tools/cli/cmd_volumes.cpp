@@ -40,9 +40,9 @@ std::string num(double v, int decimals = 1) {
 
 void runVolumes(const VolumesArgs& args) {
   RobotVolumeOptions options;
-  options.robot = args.robot.empty() ? defaultRobotModel() : args.robot;
+  options.robot = args.robot.empty() ? defaultBoneBoundRobotModel() : args.robot;
   options.meshes = args.meshes.empty() ? defaultMeshDir() : args.meshes;
-  options.fitted = args.fitted == "none" ? "" : args.fitted.empty() ? defaultFittedRobotModel() : args.fitted;
+  options.fitted = args.fitted == "none" ? "" : args.fitted.empty() ? defaultRobotModel() : args.fitted;
   const std::vector<RobotLinkReport> links = analysePa10(options);
   const bool have_sets = !links.empty() && !links[0].sphere_sets.empty();
 
@@ -193,15 +193,15 @@ const bool registered = registerCommand(
       sub.footer(
           "Real volume: union of the mesh's shells (winding number along vertical lines; '±' is\n"
           "3 standard errors over shifted grids), and the plain signed-tetrahedron sum. SSL: the\n"
-          "bone of the fitted model (--fitted, default models/robots/pa10_fitted.yaml: `hriprox fit`\n"
+          "bone of the fitted model (--fitted, default models/robots/pa10.yaml: `hriprox fit`\n"
           "on these meshes). SSL bone-bound: the least-volume capsule whose segment lies on the bone\n"
-          "axis of the robot model (pa10.yaml: origin to next joint) and holds every vertex (the\n"
+          "axis of the robot model (--robot, default pa10_bone_bound.yaml: origin to next joint) and holds every vertex (the\n"
           "ratio column uses it); SSL bone ends: the segment is the bone. Sphere: the minimal enclosing\n"
           "sphere (Welzl). With --json the fitted shapes are written in each mesh file's frame\n"
           "(metres), so that anyone can check that every vertex is inside.");
-      sub.add_option("--robot", args->robot, "Robot model whose bones give the axes (default: models/robots/pa10.yaml)");
+      sub.add_option("--robot", args->robot, "Robot model whose bones give the axes (default: models/robots/pa10_bone_bound.yaml)");
       sub.add_option("--fitted", args->fitted,
-                     "Model with the fitted bones (default: models/robots/pa10_fitted.yaml; 'none': no fitted column)");
+                     "Model with the fitted bones (default: models/robots/pa10.yaml; 'none': no fitted column)");
       sub.add_option("--meshes", args->meshes,
                      "Directory with BASE.stl, J1.stl … J7.stl (default: ../shared/data/pa10-derived/choreonoid_stl)");
       sub.add_option("--json", args->json, "Also write the numbers and shapes to this JSON file");

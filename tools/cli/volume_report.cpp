@@ -16,7 +16,7 @@
 namespace hriprox::cli {
 
 std::string defaultRobotModel() { return sourceDir() + "/models/robots/pa10.yaml"; }
-std::string defaultFittedRobotModel() { return sourceDir() + "/models/robots/pa10_fitted.yaml"; }
+std::string defaultBoneBoundRobotModel() { return sourceDir() + "/models/robots/pa10_bone_bound.yaml"; }
 std::string defaultMeshDir() {
   const char* const meshes = "pa10-derived/choreonoid_stl";
   return io::findDataFile(meshes).value_or(meshes);

@@ -25,9 +25,9 @@ struct RobotLinkReport {
 };
 
 struct RobotVolumeOptions {
-  std::string robot;   // model file (pa10.yaml or compatible: the bone names of kPa10Links)
+  std::string robot;   // model file whose bones give the axes (pa10_bone_bound.yaml or compatible: the bone names of kPa10Links)
   std::string meshes;  // directory with BASE.stl, J1.stl, …, J7.stl
-  std::string fitted;  // model file with the bones fitted to the meshes (pa10_fitted.yaml); "" for none
+  std::string fitted;  // model file with the bones fitted to the meshes (pa10.yaml); "" for none
   bool fits = true;    // fit SSLs, spheres and coverings (false: real volumes and models only)
 };
 
@@ -35,9 +35,11 @@ struct RobotVolumeOptions {
 // missing.
 std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options);
 
-// Default paths: the source tree's models/robots/pa10.yaml and ../shared/data's meshes.
+// Default paths: the source tree's models/robots/pa10.yaml (the bones fitted to the meshes, the
+// model the tools use), models/robots/pa10_bone_bound.yaml (bones from origin to next joint) and
+// ../shared/data's meshes.
 std::string defaultRobotModel();
-std::string defaultFittedRobotModel();
+std::string defaultBoneBoundRobotModel();
 std::string defaultMeshDir();
 
 inline double cm3(double m3) { return m3 * 1e6; }

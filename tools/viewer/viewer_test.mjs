@@ -53,7 +53,8 @@ function hue(r, g, b) {
 }
 const hueDistance = (a, b) => Math.min(Math.abs(a - b), 360 - Math.abs(a - b));
 
-// `spec` is a scenario name, optionally with replay flags after '+' ("approach+scaling").
+// `spec` is a scenario name, optionally with replay flags after '+' ("approach+scaling",
+// "approach+robot-speed=magnitude" for --robot-speed=magnitude).
 async function testScenario(browser, spec) {
   const [name, ...flags] = spec.split('+');
   const out = path.join(args.out, name);
@@ -242,7 +243,9 @@ try {
 }
 try {
   fs.mkdirSync(args.out, { recursive: true });
-  for (const name of (args.only || 'crossing,assembly,approach+scaling').split(',')) await testScenario(browser, name);
+  // approach with scaling on the fastest link's speed: its replay both slows and stops the robot,
+  // so the page's SLOW and STOP states are both looked at.
+  for (const name of (args.only || 'crossing,assembly,approach+scaling+robot-speed=magnitude').split(',')) await testScenario(browser, name);
 } finally {
   await browser.close();
 }
