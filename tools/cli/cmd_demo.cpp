@@ -133,26 +133,22 @@ void runDemo(const DemoArgs& args) {
   std::vector<std::string> plot_notes;
   std::string pages;  // the first backend's viewer.html
   for (const std::string& name : backends) {
-    const ReplayRun run = runReplay(sc, name, "demo " + name);
-    const scenario::ReplayResult& r = run.result;
     const std::string dir = (std::filesystem::path(args.out) / name).string();
-    io::writeReplayFiles(r, dir);
-    if (const std::string page = writeViewerFiles(*sc, r, run.capsules, dir); !page.empty() && pages.empty())
-      pages = page;
+    const ReplayRun run = runReplay(sc, name, "demo " + name, dir);
+    const scenario::ReplayResult& r = run.result;
+    if (run.kept_frames)
+      if (const std::string page = writeViewerPage(*sc, r, run.capsules, dir); !page.empty() && pages.empty())
+        pages = page;
     if (!args.no_plots) {
       const PlotOutcome plots = writeReplayPlots(*sc, r, dir);
       if (!plots.rendered && plot_notes.empty()) plot_notes.push_back(plots.note);
     }
     const std::vector<scenario::StopInterval> stops = taskStops(r);
-    double best = std::numeric_limits<double>::infinity(), at = 0.0;
-    for (std::size_t f = 0; f < r.frameCount(); ++f) {
-      const double d = r.monitors.empty() ? NAN : r.monitor(f, 0).distance;
-      if (std::isfinite(d) && d < best) {
-        best = d;
-        at = r.frames[f].time;
-      }
-    }
-    const scenario::FrameTimings t = scenario::frameTimings(r);
+    const bool monitored = !r.summary.monitors.empty();
+    const double minimum = monitored ? r.summary.monitors[0].minimum_distance : NAN;
+    const double best = std::isnan(minimum) ? std::numeric_limits<double>::infinity() : minimum;
+    const double at = monitored ? r.summary.monitors[0].minimum_time : 0.0;
+    const scenario::FrameTimings t = scenario::summaryTimings(r);
     char wall[48], cpu[48];
     std::snprintf(wall, sizeof wall, "%.1f / %.1f", t.wall.median * 1e6, t.wall.p99 * 1e6);
     std::snprintf(cpu, sizeof cpu, "%.1f / %.1f", t.cpu.median * 1e6, t.cpu.p99 * 1e6);

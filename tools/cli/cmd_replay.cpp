@@ -77,11 +77,10 @@ void runReplayCommand(const ReplayArgs& args) {
     if (sc->monitor.scaling)
       std::printf("speed scaling: creep %g, margin %g m\n", sc->monitor.scaling->creep, sc->monitor.scaling->margin);
   }
-  const ReplayRun run = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")");
+  const ReplayRun run = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")", args.out);
   const scenario::ReplayResult& r = run.result;
-  io::writeReplayFiles(r, args.out);
-  const std::string page = writeViewerFiles(*sc, r, run.capsules, args.out);
-  std::printf("%s with %s: %zu frames of %g s\n", sc->name.c_str(), args.backend.c_str(), r.frameCount(), r.period);
+  const std::string page = run.kept_frames ? writeViewerPage(*sc, r, run.capsules, args.out) : std::string();
+  std::printf("%s with %s: %zu frames of %g s\n", sc->name.c_str(), args.backend.c_str(), r.summary.frames, r.period);
   for (std::size_t m = 0; m < r.monitor_names.size(); ++m) {
     std::printf("  %s: minimum distance %.3f m; stops:", r.monitor_names[m].c_str(), scenario::minimumDistance(r, m));
     const auto stops = scenario::stopIntervals(r, m);
@@ -90,11 +89,14 @@ void runReplayCommand(const ReplayArgs& args) {
       std::printf(" [%.2f, %.2f%s s %s]", s.start, s.end, s.open ? "+" : "", std::string(toString(s.reason)).c_str());
     std::printf("\n");
   }
-  const scenario::FrameTimings t = scenario::frameTimings(r);
+  const scenario::FrameTimings t = scenario::summaryTimings(r);
   std::printf("  pair tests per frame %.1f; per-frame time median %.1f us, p99 %.1f us, max %.1f us"
-              " (CPU time: median %.1f us, p99 %.1f us)\n",
+              " (CPU time: median %.1f us, p99 %.1f us; medians and p99 within 0.5 %%)\n",
               scenario::meanPairTests(r), t.wall.median * 1e6, t.wall.p99 * 1e6, t.wall.max * 1e6,
               t.cpu.median * 1e6, t.cpu.p99 * 1e6);
+  if (!run.kept_frames && viewerAvailable())
+    std::printf("  no viewer.html: %zu frames, the page holds at most %zu (frames.csv and capsules.csv have them all)\n",
+                r.summary.frames, kViewerMaxFrames);
   if (!args.no_plots) {
     const PlotOutcome plots = writeReplayPlots(*sc, r, args.out);
     if (!plots.rendered) std::printf("  %s\n", plots.note.c_str());
@@ -138,11 +140,15 @@ const bool registered = registerCommand(
           "                CPU time, us), input:<actor> (ok or why the frame was refused), the\n"
           "                dynamic radius of every link (<actor>/<link>, m), traced rates\n"
           "  events.json   every change of the monitor's state, reason or zone\n"
-          "  summary.json  frames, stop intervals, minimum distance, pair tests, per-frame time\n"
+          "  summary.json  frames, stop intervals, minimum distance, pair tests, per-frame time (medians\n"
+          "                and p99 within 0.5 %, the rest exact)\n"
           "  capsules.csv  one row per frame and link: frame, time, link, ax..bz (end points, m), radius\n"
           "                (dynamic, m), surface_radius (m): the capsules the backend held\n"
-          "  viewer.html   the replay in 3D, one self-contained page: open it in a browser\n"
-          "  *.png, *.svg  radii (paper Figs. 6, 7), rates (Fig. 4), distance (needs gnuplot)");
+          "  viewer.html   the replay in 3D, one self-contained page: open it in a browser (replays of\n"
+          "                at most " + std::to_string(kViewerMaxFrames) + " frames: the page holds them all)\n"
+          "  *.png, *.svg  radii (paper Figs. 6, 7), rates (Fig. 4), distance (needs gnuplot)\n"
+          "frames.csv and capsules.csv are written as the replay goes: memory does not grow with the\n"
+          "length of the replay, but for the frames the page holds.");
       sub.callback([args] { runReplayCommand(*args); });
     });
 

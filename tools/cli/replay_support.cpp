@@ -6,12 +6,16 @@
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <sstream>
 
 #include "command.hpp"
 #include "progress_bar.hpp"
+#include "viewer_page.hpp"
 #include "hriprox/backends.hpp"
+#include "hriprox/error.hpp"
+#include "hriprox/io/capsule_trace.hpp"
 #include "hriprox/io/scenario_output.hpp"
 
 namespace hriprox::cli {
@@ -29,18 +33,30 @@ bool commandWorks(const std::string& command) { return std::system((command + " 
 }  // namespace
 
 ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::string& backend,
-                    const std::string& label) {
+                    const std::string& label, const std::string& dir) {
   scenario::ReplayOptions options;
   ProgressBar bar(label, "frames");
   options.progress = bar.callback();
-  scenario::ReplayEngine engine(std::move(sc), makeBackend(backend), std::move(options));
+  options.keep_frames = viewerAvailable() && sc->frameCount() <= kViewerMaxFrames;
   ReplayRun run;
-  run.capsules = io::beginCapsuleTrace(engine);
+  run.kept_frames = options.keep_frames;
+  scenario::ReplayEngine engine(std::move(sc), makeBackend(backend), std::move(options));
+  io::ReplayFilesWriter files(engine.result(), dir);
+  const std::string capsules_path = (std::filesystem::path(dir) / "capsules.csv").string();
+  std::ofstream capsules_file(capsules_path);
+  if (!capsules_file) throw InputError(capsules_path, 0, "--out", "a writable file");
+  io::CapsuleCsvWriter capsules(engine, capsules_file);
+  if (run.kept_frames) run.capsules = io::beginCapsuleTrace(engine);
   while (!engine.done()) {
     engine.step();
-    io::recordCapsules(engine, run.capsules);
+    files.write(engine.lastFrame());
+    capsules.write(engine);
+    if (run.kept_frames) io::recordCapsules(engine, run.capsules);
   }
+  capsules_file.close();
+  if (!capsules_file) throw InputError(capsules_path, 0, "--out", "a writable file (writing failed)");
   run.result = engine.takeResult();
+  files.finish(run.result);
   return run;
 }
 

@@ -227,16 +227,10 @@ std::string viewerPage(const scenario::Scenario& sc, const scenario::ReplayResul
   return page(sc, r, t, {});
 }
 
-std::string writeViewerFiles(const scenario::Scenario& sc, const scenario::ReplayResult& r,
-                             const io::CapsuleTrace& t, const std::string& dir) {
-  const std::filesystem::path d(dir);
-  {
-    const std::string path = (d / "capsules.csv").string();
-    std::ofstream f(path);
-    if (!f) throw InputError(path, 0, "--out", "a writable file");
-    io::writeCapsulesCsv(t, f);
-  }
+std::string writeViewerPage(const scenario::Scenario& sc, const scenario::ReplayResult& r,
+                            const io::CapsuleTrace& t, const std::string& dir) {
   if (!viewerAvailable()) return {};
+  const std::filesystem::path d(dir);
   const std::string path = (d / "viewer.html").string();
   const std::string text = page(sc, r, t, speedScales(r, (d / "frames.csv").string()));
   std::ofstream f(path, std::ios::binary);

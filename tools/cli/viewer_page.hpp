@@ -1,7 +1,8 @@
 // The 3D replay page: viewer.html, one self-contained file (three.js, the script and the
 // replay's data inlined; no server, no network) that plays a replay's capsules, witness
 // segments and monitor states. Written by `hriprox replay` and `hriprox demo` beside
-// frames.csv, together with capsules.csv (the trace it draws, for other tools).
+// frames.csv and capsules.csv (the trace it draws, for other tools), for replays of at most
+// kViewerMaxFrames frames (replay_support.hpp).
 #pragma once
 
 #include <string>
@@ -19,9 +20,10 @@ bool viewerAvailable();
 std::string viewerPage(const scenario::Scenario& scenario, const scenario::ReplayResult& result,
                        const io::CapsuleTrace& capsules);
 
-// Writes `dir`/capsules.csv and, when available, `dir`/viewer.html. Returns the page's path,
-// or "" when hriprox was built without it. Throws InputError when a file cannot be written.
-std::string writeViewerFiles(const scenario::Scenario& scenario, const scenario::ReplayResult& result,
-                             const io::CapsuleTrace& capsules, const std::string& dir);
+// Writes `dir`/viewer.html (beside frames.csv, whose speed_scale columns it reads) from a
+// replay that kept its frames. Returns the page's path, or "" when hriprox was built without
+// it. Throws InputError when the file cannot be written.
+std::string writeViewerPage(const scenario::Scenario& scenario, const scenario::ReplayResult& result,
+                            const io::CapsuleTrace& capsules, const std::string& dir);
 
 }  // namespace hriprox::cli

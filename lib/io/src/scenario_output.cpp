@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -32,7 +33,7 @@ std::vector<std::string> framesHeader(const ReplayResult& r) {
   }
   for (const char* c : {"pair_tests", "frame_us", "query_us", "frame_cpu_us"}) h.emplace_back(c);
   for (const std::string& a : r.actor_names) h.push_back("input:" + a);
-  if (!r.radii.empty())
+  if (r.recorded_radii || !r.radii.empty())
     for (const std::string& l : r.link_names) h.push_back(l);
   for (const scenario::Trace& t : r.traces)
     for (const char* c : {":value", ":rate", ":fdm_rate"}) h.push_back(t.name + c);
@@ -40,11 +41,13 @@ std::vector<std::string> framesHeader(const ReplayResult& r) {
 }
 
 // 9 significant digits (nanometres on metres, 0.1 ns on seconds); empty for NaN and infinity.
+// std::to_chars with a precision writes what printf's "%.9g" does, several times faster (a
+// long replay writes some 20 numbers a frame).
 void number(std::ostream& out, double v) {
   if (!std::isfinite(v)) return;
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.9g", v);
-  out << buf;
+  const auto end = std::to_chars(buf, buf + sizeof buf, v, std::chars_format::general, 9).ptr;
+  out.write(buf, end - buf);
 }
 
 nlohmann::json jnumber(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(nullptr); }
@@ -62,56 +65,84 @@ int framesCsvColumn(const ReplayResult& result, const std::string& name) {
   return 0;
 }
 
-void writeFramesCsv(const ReplayResult& r, std::ostream& out) {
-  const std::vector<std::string> h = framesHeader(r);
-  for (std::size_t i = 0; i < h.size(); ++i) out << (i ? "," : "") << h[i];
-  out << '\n';
-  const std::size_t nm = r.monitor_names.size();
-  for (std::size_t f = 0; f < r.frameCount(); ++f) {
-    const scenario::FrameRecord& fr = r.frames[f];
-    number(out, fr.time);
-    for (std::size_t m = 0; m < nm; ++m) {
-      const scenario::MonitorRecord& mr = r.monitor(f, m);
-      out << ',';
-      number(out, mr.distance);
-      out << ',' << (mr.link_a >= 0 ? r.link_names[static_cast<std::size_t>(mr.link_a)] : "") << ','
-          << (mr.link_b >= 0 ? r.link_names[static_cast<std::size_t>(mr.link_b)] : "") << ',' << toString(mr.state)
-          << ',' << toString(mr.reason) << ',';
-      number(out, mr.threshold);
-      out << ',';
-      number(out, mr.robot_speed);
-      for (const Eigen::Vector3d* p : {&mr.point_a, &mr.point_b})
-        for (int i = 0; i < 3; ++i) {
-          out << ',';
-          number(out, (*p)[i]);
-        }
-      out << ',';
-      number(out, mr.speed_scale);
-      out << ',' << toString(mr.zone);
-    }
-    if (nm == 0) out << std::string(std::size(kMonitorColumns), ',');
-    out << ',' << fr.pair_tests << ',';
-    number(out, fr.frame_seconds * 1e6);
+FramesCsvWriter::FramesCsvWriter(const ReplayResult& result, std::ostream& out)
+    : result_(result), out_(out), radii_(result.recorded_radii || !result.radii.empty()) {
+  const std::vector<std::string> h = framesHeader(result);
+  for (std::size_t i = 0; i < h.size(); ++i) out_ << (i ? "," : "") << h[i];
+  out_ << '\n';
+}
+
+void FramesCsvWriter::write(const scenario::FrameView& v) {
+  const ReplayResult& r = result_;
+  std::ostream& out = out_;
+  const scenario::FrameRecord& fr = v.record;
+  number(out, fr.time);
+  for (const scenario::MonitorRecord& mr : v.monitors) {
     out << ',';
-    number(out, fr.query_seconds * 1e6);
+    number(out, mr.distance);
+    out << ',' << (mr.link_a >= 0 ? r.link_names[static_cast<std::size_t>(mr.link_a)] : "") << ','
+        << (mr.link_b >= 0 ? r.link_names[static_cast<std::size_t>(mr.link_b)] : "") << ',' << toString(mr.state)
+        << ',' << toString(mr.reason) << ',';
+    number(out, mr.threshold);
     out << ',';
-    number(out, fr.frame_cpu_seconds * 1e6);
-    for (std::size_t a = 0; a < r.actor_names.size(); ++a) out << ',' << toString(r.input(f, a));
-    if (!r.radii.empty())
-      for (std::size_t l = 0; l < r.link_names.size(); ++l) {
+    number(out, mr.robot_speed);
+    for (const Eigen::Vector3d* p : {&mr.point_a, &mr.point_b})
+      for (int i = 0; i < 3; ++i) {
         out << ',';
-        number(out, r.radius(f, l));
+        number(out, (*p)[i]);
       }
-    for (const scenario::Trace& t : r.traces) {
-      out << ',';
-      number(out, t.value[f]);
-      out << ',';
-      number(out, t.rate[f]);
-      out << ',';
-      number(out, t.fdm_rate[f]);
-    }
-    out << '\n';
+    out << ',';
+    number(out, mr.speed_scale);
+    out << ',' << toString(mr.zone);
   }
+  if (v.monitors.empty()) out << std::string(std::size(kMonitorColumns), ',');
+  out << ',' << fr.pair_tests << ',';
+  number(out, fr.frame_seconds * 1e6);
+  out << ',';
+  number(out, fr.query_seconds * 1e6);
+  out << ',';
+  number(out, fr.frame_cpu_seconds * 1e6);
+  for (const Status s : v.inputs) out << ',' << toString(s);
+  if (radii_)
+    for (const double radius : v.radii) {
+      out << ',';
+      number(out, radius);
+    }
+  for (const scenario::TraceSample& t : v.traces) {
+    out << ',';
+    number(out, t.value);
+    out << ',';
+    number(out, t.rate);
+    out << ',';
+    number(out, t.fdm_rate);
+  }
+  out << '\n';
+}
+
+namespace {
+
+// Frame f of a result that kept its frames, as the engine handed it out.
+scenario::FrameView frameView(const ReplayResult& r, std::size_t f, std::vector<scenario::TraceSample>& traces) {
+  scenario::FrameView v;
+  v.index = f;
+  v.record = r.frames.at(f);
+  const std::size_t nm = r.monitor_names.size(), na = r.actor_names.size(), nl = r.link_names.size();
+  v.monitors = std::span<const scenario::MonitorRecord>(r.monitors).subspan(f * nm, nm);
+  v.inputs = std::span<const Status>(r.inputs).subspan(f * na, na);
+  if (!r.radii.empty()) v.radii = std::span<const double>(r.radii).subspan(f * nl, nl);
+  traces.resize(r.traces.size());
+  for (std::size_t k = 0; k < r.traces.size(); ++k)
+    traces[k] = {r.traces[k].value[f], r.traces[k].rate[f], r.traces[k].fdm_rate[f]};
+  v.traces = traces;
+  return v;
+}
+
+}  // namespace
+
+void writeFramesCsv(const ReplayResult& r, std::ostream& out) {
+  FramesCsvWriter writer(r, out);
+  std::vector<scenario::TraceSample> traces;
+  for (std::size_t f = 0; f < r.frameCount(); ++f) writer.write(frameView(r, f, traces));
 }
 
 void writeEventsJson(const ReplayResult& r, std::ostream& out) {
@@ -135,78 +166,101 @@ void writeEventsJson(const ReplayResult& r, std::ostream& out) {
 }
 
 void writeSummaryJson(const ReplayResult& r, std::ostream& out) {
+  const scenario::ReplaySummary& sum = r.summary;
   nlohmann::json j;
   j["scenario"] = r.scenario;
   j["backend"] = r.backend;
-  j["frames"] = r.frameCount();
+  j["frames"] = sum.frames;
   j["period"] = r.period;
-  j["duration"] = r.frames.empty() ? 0.0 : r.frames.back().time;
+  j["duration"] = sum.last_time;
   nlohmann::json monitors = nlohmann::json::array();
-  for (std::size_t m = 0; m < r.monitor_names.size(); ++m) {
+  for (std::size_t m = 0; m < r.monitor_names.size() && m < sum.monitors.size(); ++m) {
+    const scenario::MonitorSummary& ms = sum.monitors[m];
     nlohmann::json intervals = nlohmann::json::array();
     double stopped = 0.0;
-    for (const scenario::StopInterval& s : scenario::stopIntervals(r, m)) {
+    for (const scenario::StopInterval& s : ms.stops) {
       intervals.push_back({{"start", s.start}, {"end", s.end}, {"reason", std::string(toString(s.reason))}, {"open", s.open}});
       stopped += s.end - s.start;
     }
-    double best = std::numeric_limits<double>::infinity();
-    std::int32_t la = -1, lb = -1;
-    double at = 0.0;
-    for (std::size_t f = 0; f < r.frameCount(); ++f) {
-      const scenario::MonitorRecord& mr = r.monitor(f, m);
-      if (std::isfinite(mr.distance) && mr.distance < best) {
-        best = mr.distance;
-        la = mr.link_a;
-        lb = mr.link_b;
-        at = r.frames[f].time;
-      }
-    }
+    const std::int32_t la = ms.minimum_link_a, lb = ms.minimum_link_b;
     monitors.push_back({{"robot", r.monitor_names[m]},
                         {"stop_intervals", intervals},
                         {"stopped_seconds", stopped},
-                        {"minimum_distance", jnumber(best)},
-                        {"minimum_time", at},
+                        {"minimum_distance", jnumber(ms.minimum_distance)},
+                        {"minimum_time", ms.minimum_time},
                         {"minimum_links", {la >= 0 ? r.link_names[static_cast<std::size_t>(la)] : "",
                                            lb >= 0 ? r.link_names[static_cast<std::size_t>(lb)] : ""}}});
   }
   j["monitors"] = monitors;
-  const scenario::FrameTimings t = scenario::frameTimings(r);
+  const scenario::FrameTimings t = scenario::summaryTimings(r);
   j["pair_tests_per_frame"] = scenario::meanPairTests(r);
   j["frame_time_s"] = timing(t.wall);
   j["query_time_s"] = timing(t.query);
   j["frame_cpu_time_s"] = timing(t.cpu);
   nlohmann::json inputs = nlohmann::json::object();
-  for (std::size_t a = 0; a < r.actor_names.size(); ++a) {
+  for (std::size_t a = 0; a < r.actor_names.size() && a < sum.inputs.size(); ++a) {
     std::map<std::string, std::size_t> counts;
-    for (std::size_t f = 0; f < r.frameCount(); ++f) ++counts[std::string(toString(r.input(f, a)))];
+    for (std::size_t s = 0; s < sum.inputs[a].size(); ++s)
+      if (sum.inputs[a][s] > 0) counts[std::string(toString(static_cast<Status>(s)))] = sum.inputs[a][s];
     inputs[r.actor_names[a]] = counts;
   }
   j["inputs"] = inputs;
   out << j.dump(2) << '\n';
 }
 
-void writeReplayFiles(const ReplayResult& r, const std::string& dir) {
+namespace {
+
+std::ofstream openIn(const std::string& dir, const char* name) {
+  const std::string path = (std::filesystem::path(dir) / name).string();
+  std::ofstream f(path);
+  if (!f) throw InputError(path, 0, "--out", "a writable file");
+  return f;
+}
+
+void makeDirectory(const std::string& dir) {
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw InputError(dir, 0, "--out", "a directory that can be created (" + ec.message() + ")");
-  auto open = [&](const char* name) {
-    const std::string path = (std::filesystem::path(dir) / name).string();
-    std::ofstream f(path);
-    if (!f) throw InputError(path, 0, "--out", "a writable file");
-    return f;
-  };
+}
+
+// The end of a file: a write that failed on the way (a full disk) is an error, not a short file.
+void closeChecked(std::ofstream& f, const std::string& dir, const char* name) {
+  f.close();
+  if (!f) throw InputError((std::filesystem::path(dir) / name).string(), 0, "--out", "a writable file (writing failed)");
+}
+
+void writeEnd(const ReplayResult& r, const std::string& dir) {
+  std::ofstream events = openIn(dir, "events.json");
+  writeEventsJson(r, events);
+  closeChecked(events, dir, "events.json");
+  std::ofstream summary = openIn(dir, "summary.json");
+  writeSummaryJson(r, summary);
+  closeChecked(summary, dir, "summary.json");
+}
+
+}  // namespace
+
+void writeReplayFiles(const ReplayResult& r, const std::string& dir) {
+  makeDirectory(dir);
   {
-    std::ofstream f = open("frames.csv");
+    std::ofstream f = openIn(dir, "frames.csv");
     writeFramesCsv(r, f);
+    closeChecked(f, dir, "frames.csv");
   }
-  {
-    std::ofstream f = open("events.json");
-    writeEventsJson(r, f);
-  }
-  {
-    std::ofstream f = open("summary.json");
-    writeSummaryJson(r, f);
-  }
+  writeEnd(r, dir);
+}
+
+ReplayFilesWriter::ReplayFilesWriter(const ReplayResult& result, const std::string& dir) : dir_(dir) {
+  makeDirectory(dir_);
+  frames_ = openIn(dir_, "frames.csv");
+  csv_.emplace(result, frames_);
+}
+
+void ReplayFilesWriter::write(const scenario::FrameView& frame) { csv_->write(frame); }
+
+void ReplayFilesWriter::finish(const ReplayResult& result) {
+  closeChecked(frames_, dir_, "frames.csv");
+  writeEnd(result, dir_);
 }
 
 }  // namespace hriprox::io

@@ -15,6 +15,7 @@ namespace hriprox::scenario {
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+constexpr std::size_t kStatusCount = static_cast<std::size_t>(Status::InternalError) + 1;
 using Clock = std::chrono::steady_clock;
 
 double seconds(Clock::duration d) { return std::chrono::duration<double>(d).count(); }
@@ -97,6 +98,12 @@ struct ReplayEngine::Impl {
   std::size_t frame_count = 0;
   DistanceResult query;
   std::normal_distribution<double> normal{0.0, 1.0};
+  // The current frame's records (FrameView points here), then kept or not (keep_frames).
+  std::vector<MonitorRecord> frame_monitors;
+  std::vector<Status> frame_inputs;
+  std::vector<double> frame_radii;
+  std::vector<TraceSample> frame_traces;
+  FrameView view;
   std::string error;  // the first exception of the current frame ("": none)
   Clock::duration in_backend{};  // of the current frame
   std::size_t pair_tests = 0;    // of the current frame
@@ -107,6 +114,11 @@ struct ReplayEngine::Impl {
   void updateBackend(ActorState& st);
   void queryCheck(std::size_t k);
   void commandVelocities(std::size_t actor);
+  void keepFrame();
+  void summarize();
+  // The stopwatch (ReplayOptions::timing): off, every time is 0.
+  Clock::time_point now() const { return options.timing ? Clock::now() : Clock::time_point{}; }
+  double cpuNow() const { return options.timing ? threadCpuSeconds() : 0.0; }
   void noteError(const char* what) {
     if (error.empty()) error = (what && *what) ? what : "unknown exception";
   }
@@ -167,6 +179,9 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
     robot.command_bones.assign(sk.bones().size(), BoneVelocity{});
   }
   r.events.resize(m.monitors.size());
+  r.recorded_radii = m.options.record_radii;
+  r.summary.monitors.resize(m.monitors.size());
+  r.summary.inputs.assign(m.actors.size(), std::vector<std::uint64_t>(kStatusCount, 0));
 
   std::vector<std::string> traces = m.options.traces;
   if (traces.empty() && !sc.plots.rate_coordinate.empty()) traces.push_back(sc.plots.rate_coordinate);
@@ -178,16 +193,24 @@ ReplayEngine::ReplayEngine(std::shared_ptr<const Scenario> scenario, std::unique
     m.trace_refs.push_back({static_cast<std::size_t>(a), static_cast<std::size_t>(c)});
     Trace t;
     t.name = name;
-    t.value.reserve(m.frame_count);
-    t.rate.reserve(m.frame_count);
-    t.fdm_rate.reserve(m.frame_count);
+    if (m.options.keep_frames) {
+      t.value.reserve(m.frame_count);
+      t.rate.reserve(m.frame_count);
+      t.fdm_rate.reserve(m.frame_count);
+    }
     r.traces.push_back(std::move(t));
   }
 
-  r.frames.reserve(m.frame_count);
-  r.monitors.reserve(m.frame_count * m.monitors.size());
-  r.inputs.reserve(m.frame_count * m.actors.size());
-  if (m.options.record_radii) r.radii.reserve(m.frame_count * r.link_names.size());
+  m.frame_monitors.resize(m.monitors.size());
+  m.frame_inputs.resize(m.actors.size());
+  if (m.options.record_radii) m.frame_radii.resize(r.link_names.size());
+  m.frame_traces.resize(m.trace_refs.size());
+  if (m.options.keep_frames) {
+    r.frames.reserve(m.frame_count);
+    r.monitors.reserve(m.frame_count * m.monitors.size());
+    r.inputs.reserve(m.frame_count * m.actors.size());
+    if (m.options.record_radii) r.radii.reserve(m.frame_count * r.link_names.size());
+  }
   m.query.pairs.reserve(64);
   m.error.reserve(256);
 }
@@ -203,6 +226,55 @@ const ActorTracker& ReplayEngine::tracker(std::size_t actor) const { return impl
 ActorId ReplayEngine::backendActor(std::size_t actor) const { return impl_->actors.at(actor).id; }
 const SafetyMonitor& ReplayEngine::monitor(std::size_t m) const { return impl_->monitors.at(m); }
 double ReplayEngine::motionTime(std::size_t actor) const { return impl_->actors.at(actor).motion_time; }
+const FrameView& ReplayEngine::lastFrame() const { return impl_->view; }
+Status ReplayEngine::lastInput(std::size_t actor) const { return impl_->actors.at(actor).status; }
+
+// The current frame's records appended to the result (keep_frames; reserved up front).
+void ReplayEngine::Impl::keepFrame() {
+  result.frames.push_back(view.record);
+  result.monitors.insert(result.monitors.end(), frame_monitors.begin(), frame_monitors.end());
+  result.inputs.insert(result.inputs.end(), frame_inputs.begin(), frame_inputs.end());
+  if (options.record_radii) result.radii.insert(result.radii.end(), frame_radii.begin(), frame_radii.end());
+  for (std::size_t k = 0; k < frame_traces.size(); ++k) {
+    result.traces[k].value.push_back(frame_traces[k].value);
+    result.traces[k].rate.push_back(frame_traces[k].rate);
+    result.traces[k].fdm_rate.push_back(frame_traces[k].fdm_rate);
+  }
+}
+
+// The current frame into the summary; what stopIntervals and writeSummaryJson computed from
+// every kept frame, one frame at a time.
+void ReplayEngine::Impl::summarize() {
+  ReplaySummary& s = result.summary;
+  const double t = view.record.time;
+  ++s.frames;
+  s.last_time = t;
+  for (std::size_t k = 0; k < frame_monitors.size(); ++k) {
+    const MonitorRecord& rec = frame_monitors[k];
+    MonitorSummary& ms = s.monitors[k];
+    const bool stopped = !ms.stops.empty() && ms.stops.back().open;
+    if (rec.state == MonitorState::Stop && !stopped) {
+      ms.stops.push_back({t, t, rec.reason, true});
+    } else if (rec.state == MonitorState::Run && stopped) {
+      ms.stops.back().end = t;
+      ms.stops.back().open = false;
+    } else if (stopped) {
+      ms.stops.back().end = t;  // still stopped: the interval reaches the last frame so far
+    }
+    // The first frame with the smallest finite distance (a NaN is no distance).
+    if (std::isfinite(rec.distance) && !(rec.distance >= ms.minimum_distance)) {
+      ms.minimum_distance = rec.distance;
+      ms.minimum_time = t;
+      ms.minimum_link_a = rec.link_a;
+      ms.minimum_link_b = rec.link_b;
+    }
+  }
+  s.pair_tests += view.record.pair_tests;
+  s.wall.add(view.record.frame_seconds);
+  s.cpu.add(view.record.frame_cpu_seconds);
+  s.query.add(view.record.query_seconds);
+  for (std::size_t a = 0; a < frame_inputs.size(); ++a) ++s.inputs[a][static_cast<std::size_t>(frame_inputs[a])];
+}
 
 // One actor's measured frame → boundary checks (the tracker's, and no future dates) → tracker
 // → backend. A frame that brings no accepted data ages the actor's capsules instead.
@@ -250,14 +322,14 @@ void ReplayEngine::Impl::measure(std::size_t i, double t) {
 // The tracker's capsules to the backend; links that carry a mesh are placed by their node's
 // pose (the mesh's frame).
 void ReplayEngine::Impl::updateBackend(ActorState& st) {
-  const auto b0 = Clock::now();
+  const auto b0 = now();
   if (backend->hasLinkMeshes(st.id)) {
     const std::vector<Bone>& bones = st.tracker.skeleton().bones();
     st.link_poses.resize(bones.size());
     for (std::size_t b = 0; b < bones.size(); ++b) st.link_poses[b] = st.tracker.poses()[static_cast<std::size_t>(bones[b].node)];
   }
   backend->updateActor(st.id, st.tracker.capsules(), st.tracker.surfaceRadii(), st.link_poses);
-  in_backend += Clock::now() - b0;
+  in_backend += now() - b0;
 }
 
 // Data age (dynamic_radius.hpp): the newest accepted frame is t − time() old, so its radii
@@ -324,9 +396,9 @@ void ReplayEngine::Impl::queryCheck(std::size_t k) {
   };
   for (std::size_t j = 0; j < humans; ++j) {
     const std::size_t h = check.humans[j];
-    const auto b0 = Clock::now();
+    const auto b0 = now();
     backend->distance(robot.id, actors[h].id, request, query);
-    in_backend += Clock::now() - b0;
+    in_backend += now() - b0;
     pair_tests += query.pair_tests;
     if (!query.found) continue;
     fill(j, h, query.minimum);
@@ -357,8 +429,8 @@ void ReplayEngine::step() {
   if (m.taken || m.frame >= m.frame_count) return;
   const Scenario& sc = *m.scenario;
   ReplayResult& r = m.result;
-  const auto frame_start = Clock::now();
-  const double cpu_start = threadCpuSeconds();
+  const auto frame_start = m.now();
+  const double cpu_start = m.cpuNow();
   m.in_backend = {};
   m.pair_tests = 0;
   m.error.clear();
@@ -431,35 +503,42 @@ void ReplayEngine::step() {
     // The monitor's own list is drained every frame, so it never grows in a long run.
     for (const MonitorEvent& e : mon.events()) r.events[k].push_back(e);
     mon.clearEvents();
-    r.monitors.push_back(rec);
+    m.frame_monitors[k] = rec;
     m.actors[check.robot].rate = m.options.closed_loop && check.pause_when_stopped ? rec.speed_scale : 1.0;
   }
 
   // 4. Records, then advance the motion clocks at the speed scale (a stopped robot holds
   // where it is, a slowed one moves along its path more slowly).
+  std::size_t link = 0;
   for (std::size_t i = 0; i < m.actors.size(); ++i) {
     Impl::ActorState& st = m.actors[i];
-    r.inputs.push_back(st.status);
+    m.frame_inputs[i] = st.status;
     if (m.options.record_radii)
-      for (const Capsule& c : st.tracker.capsules()) r.radii.push_back(c.radius);
+      for (const Capsule& c : st.tracker.capsules()) m.frame_radii[link++] = c.radius;
     st.motion_time += sc.period * st.rate;
   }
   for (std::size_t k = 0; k < m.trace_refs.size(); ++k) {
     const Impl::ActorState& st = m.actors[m.trace_refs[k].actor];
     const std::size_t c = m.trace_refs[k].coordinate;
     const bool ok = st.status == Status::Ok || st.status == Status::Implausible;
-    r.traces[k].value.push_back(ok ? st.prev_q[c] : kNaN);
-    r.traces[k].rate.push_back(st.tracker.warmedUp() ? st.tracker.rates()[c] : kNaN);
-    r.traces[k].fdm_rate.push_back(ok ? st.fdm[c] : kNaN);
+    m.frame_traces[k] = {ok ? st.prev_q[c] : kNaN, st.tracker.warmedUp() ? st.tracker.rates()[c] : kNaN,
+                         ok ? st.fdm[c] : kNaN};
   }
-  FrameRecord fr;
-  fr.time = t;
-  fr.pair_tests = m.pair_tests;
-  fr.query_seconds = seconds(m.in_backend);
-  fr.frame_seconds = seconds(Clock::now() - frame_start);
-  fr.frame_cpu_seconds = threadCpuSeconds() - cpu_start;
-  r.frames.push_back(fr);
+  FrameView& v = m.view;
+  v.index = m.frame;
+  v.record.time = t;
+  v.record.pair_tests = m.pair_tests;
+  v.record.query_seconds = seconds(m.in_backend);
+  v.record.frame_seconds = seconds(m.now() - frame_start);
+  v.record.frame_cpu_seconds = m.cpuNow() - cpu_start;
+  v.monitors = m.frame_monitors;
+  v.inputs = m.frame_inputs;
+  v.radii = m.frame_radii;
+  v.traces = m.frame_traces;
+  if (m.options.keep_frames) m.keepFrame();
+  m.summarize();
   ++m.frame;
+  if (m.options.on_frame) m.options.on_frame(r, v);
   if (m.options.progress) m.options.progress(m.frame, m.frame_count);
 }
 

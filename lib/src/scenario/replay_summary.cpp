@@ -1,4 +1,5 @@
-// Summaries of a replay's records: stop intervals, timing statistics, minimum distance.
+// Summaries of a replay: stop intervals, timing statistics, minimum distance (from the
+// summary the engine keeps frame by frame, ReplaySummary), and exact timing of kept frames.
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -12,23 +13,8 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
 std::vector<StopInterval> stopIntervals(const ReplayResult& result, std::size_t monitor) {
-  std::vector<StopInterval> out;
-  if (monitor >= result.monitor_names.size()) return out;
-  bool stopped = false;
-  for (std::size_t f = 0; f < result.frameCount(); ++f) {
-    const MonitorRecord& rec = result.monitor(f, monitor);
-    const double t = result.frames[f].time;
-    if (rec.state == MonitorState::Stop && !stopped) {
-      out.push_back({t, t, rec.reason, true});
-      stopped = true;
-    } else if (rec.state == MonitorState::Run && stopped) {
-      out.back().end = t;
-      out.back().open = false;
-      stopped = false;
-    }
-  }
-  if (stopped && !result.frames.empty()) out.back().end = result.frames.back().time;
-  return out;
+  if (monitor >= result.summary.monitors.size()) return {};
+  return result.summary.monitors[monitor].stops;
 }
 
 TimingStats timingStats(std::vector<double> s) {
@@ -61,21 +47,29 @@ FrameTimings frameTimings(const ReplayResult& result) {
   return {timingStats(std::move(wall)), timingStats(std::move(cpu)), timingStats(std::move(query))};
 }
 
+TimingStats timingStats(const LogHistogram& h) {
+  TimingStats st;
+  if (h.count() == 0) return st;
+  st.median = h.quantile(0.5);
+  st.p99 = h.quantile(0.99);
+  st.max = h.max();
+  st.mean = h.mean();
+  return st;
+}
+
+FrameTimings summaryTimings(const ReplayResult& result) {
+  const ReplaySummary& s = result.summary;
+  return {timingStats(s.wall), timingStats(s.cpu), timingStats(s.query)};
+}
+
 double minimumDistance(const ReplayResult& result, std::size_t monitor) {
-  double best = kNaN;
-  if (monitor >= result.monitor_names.size()) return best;
-  for (std::size_t f = 0; f < result.frameCount(); ++f) {
-    const double d = result.monitor(f, monitor).distance;
-    if (std::isfinite(d) && !(d >= best)) best = d;
-  }
-  return best;
+  if (monitor >= result.summary.monitors.size()) return kNaN;
+  return result.summary.monitors[monitor].minimum_distance;
 }
 
 double meanPairTests(const ReplayResult& result) {
-  if (result.frames.empty()) return 0.0;
-  double sum = 0.0;
-  for (const FrameRecord& f : result.frames) sum += static_cast<double>(f.pair_tests);
-  return sum / static_cast<double>(result.frames.size());
+  if (result.summary.frames == 0) return 0.0;
+  return static_cast<double>(result.summary.pair_tests) / static_cast<double>(result.summary.frames);
 }
 
 }  // namespace hriprox::scenario

@@ -1,7 +1,9 @@
 // The replay engine: runs a scenario frame by frame through one ActorTracker per actor, a
 // proximity backend and one SafetyMonitor per monitored robot, closing the loop (a robot's
 // trajectory time advances at its monitor's speed scale: it pauses while stopped and really is
-// slower while slowed), and records every frame.
+// slower while slowed), and records every frame: kept in the result (the default), or handed
+// to a per-frame sink and not kept (ReplayOptions::keep_frames = false), so that a replay of
+// many hours runs in memory that does not grow with its length (see "Memory" below).
 //
 // Each frame at time t = frame · period:
 //  1. every actor's measured frame enters at the tracker's boundary (ActorTracker::push: size,
@@ -21,6 +23,16 @@
 // monitor of that frame STOPs with internal_error (its text in the event), the frame has its
 // records, and the replay goes on with the next frame. Used by `hriprox replay`, `hriprox
 // demo`, `hriprox compare` (one engine per backend, the same scenario) and the tests.
+//
+// Memory. Whatever the options, the engine keeps a ReplaySummary up to date frame by frame:
+// stop intervals, minimum distance, pair tests, input counts (exact) and the frame-time
+// distributions (LogHistogram: quantiles within 0.5 %), in memory that grows only with the
+// monitor's events (state, reason or zone changes), never with the frames. With keep_frames
+// (the default) the per-frame records are kept too, reserved up front: about 200 bytes per
+// frame and monitor, 1 per actor, 8 per link with record_radii and 24 per trace. With
+// keep_frames = false nothing per frame is kept: each frame's records go to on_frame (and
+// lastFrame()) and are overwritten by the next. The safety decisions do not depend on it:
+// the monitors see the same inputs either way.
 #pragma once
 
 #include <Eigen/Geometry>
@@ -36,9 +48,13 @@
 #include "hriprox/actor_tracker.hpp"
 #include "hriprox/proximity_backend.hpp"
 #include "hriprox/safety_monitor.hpp"
+#include "hriprox/scenario/log_histogram.hpp"
 #include "hriprox/scenario/scenario.hpp"
 
 namespace hriprox::scenario {
+
+struct ReplayResult;
+struct FrameView;
 
 // A measured frame on its way to the tracker; ReplayOptions::inject may change or drop it.
 struct MeasuredFrame {
@@ -60,6 +76,17 @@ struct ReplayOptions {
   std::function<void(MeasuredFrame&)> inject;
   // Called after each frame with (frames done, frame count), e.g. for a progress bar.
   std::function<void(std::size_t, std::size_t)> progress;
+  // false: no clock is read and every frame's times are 0 (frame_us, query_us, frame_cpu_us;
+  // summary times): some eight clock reads and two system calls less per frame, and frames.csv
+  // is the same byte for byte from run to run. The decisions do not depend on it.
+  bool timing = true;
+  // false: the result keeps no per-frame records (frames, monitors, inputs, radii and traces
+  // stay empty); each frame is seen once, by on_frame and lastFrame(). The summary, the events
+  // and the safety decisions are the same either way.
+  bool keep_frames = true;
+  // Called after each frame (before progress) with the result (names; its summary already
+  // counts this frame) and the frame's records, e.g. to write frames.csv as the replay goes.
+  std::function<void(const ReplayResult&, const FrameView&)> on_frame;
 };
 
 // The monitor's view of one frame (one per monitored robot).
@@ -112,6 +139,40 @@ struct StopInterval {
   bool open = false;   // still stopped at the end of the replay
 };
 
+// One traced coordinate in one frame (Trace, per frame).
+struct TraceSample {
+  double value = 0.0, rate = 0.0, fdm_rate = 0.0;
+};
+
+// The records of one frame (what ReplayResult keeps per frame with keep_frames), valid until
+// the next step.
+struct FrameView {
+  std::size_t index = 0;                     // frame index, from 0
+  FrameRecord record;
+  std::span<const MonitorRecord> monitors;   // one per ReplayResult::monitor_names
+  std::span<const Status> inputs;            // one per actor_names
+  std::span<const double> radii;             // one per link_names; empty without record_radii
+  std::span<const TraceSample> traces;       // one per ReplayResult::traces
+};
+
+// What a replay's summary needs, kept frame by frame in memory that does not grow with the
+// frames (replay.hpp, "Memory"). Every figure is exact but the frame-time quantiles.
+struct MonitorSummary {
+  std::vector<StopInterval> stops;  // as stopIntervals(): one per STOP ... RUN, in time order
+  double minimum_distance = std::numeric_limits<double>::quiet_NaN();  // m, NaN if none
+  double minimum_time = 0.0;        // s, the first frame with that distance
+  std::int32_t minimum_link_a = -1, minimum_link_b = -1;  // its links (indices into link_names)
+};
+struct ReplaySummary {
+  std::size_t frames = 0;       // frames run (ReplayResult::frameCount() counts those kept)
+  double last_time = 0.0;       // s, the last frame's time
+  std::vector<MonitorSummary> monitors;
+  std::uint64_t pair_tests = 0; // all frames
+  LogHistogram wall, cpu, query;  // per-frame times (s): FrameRecord's three
+  // Per actor, how many frames ended in each Status (indexed by the enumerator's value).
+  std::vector<std::vector<std::uint64_t>> inputs;
+};
+
 struct ReplayResult {
   std::string scenario;
   std::string backend;
@@ -126,7 +187,10 @@ struct ReplayResult {
   std::vector<double> radii;                 // frame-major: frames × link_names (if recorded)
   std::vector<Trace> traces;
   std::vector<std::vector<MonitorEvent>> events;  // per monitor
+  bool recorded_radii = false;               // ReplayOptions::record_radii (with or without frames)
+  ReplaySummary summary;                     // always kept, whether frames are or not
 
+  // The frames whose records are kept (0 with keep_frames = false: summary.frames were run).
   std::size_t frameCount() const { return frames.size(); }
   const MonitorRecord& monitor(std::size_t frame, std::size_t m) const {
     return monitors[frame * monitor_names.size() + m];
@@ -140,20 +204,29 @@ struct ReplayResult {
   int findLink(std::string_view name) const;  // -1 when absent
 };
 
-// STOP intervals of monitor m, in time order.
+// STOP intervals of monitor m, in time order (from the summary: with or without frames).
 std::vector<StopInterval> stopIntervals(const ReplayResult& result, std::size_t monitor = 0);
 
 // Summary statistics.
 struct TimingStats {
   double median = 0.0, p99 = 0.0, max = 0.0, mean = 0.0;  // s
 };
+// Exact, of a sorted copy: median (the mean of the two middle values for an even count), p99
+// of nearest rank ⌈0.99·n⌉.
 TimingStats timingStats(std::vector<double> seconds);
+// From a histogram: median of rank ⌈n/2⌉ and p99 within LogHistogram::kRelativeError (0.5 %),
+// max and mean exact.
+TimingStats timingStats(const LogHistogram& seconds);
 // The per-frame times of a replay: wall time of the frame, this thread's CPU time for it, and
 // the time inside the backend.
 struct FrameTimings {
   TimingStats wall, cpu, query;
 };
+// Exact, from the kept frames (keep_frames).
 FrameTimings frameTimings(const ReplayResult& result);
+// From the summary's histograms (any replay; what summary.json and `hriprox replay` report).
+FrameTimings summaryTimings(const ReplayResult& result);
+// From the summary (with or without frames).
 double minimumDistance(const ReplayResult& result, std::size_t monitor = 0);  // NaN if none
 double meanPairTests(const ReplayResult& result);
 
@@ -170,10 +243,16 @@ class ReplayEngine {
   std::size_t frameCount() const;
   std::size_t framesDone() const;
   bool done() const { return framesDone() == frameCount(); }
-  // Runs the next frame and appends its records. Never throws for what happens in the frame
-  // (see above). No heap allocation once the first frames ran (records are reserved up
-  // front), except for monitor events on state changes and exception texts.
+  // Runs the next frame and appends its records (keep_frames) or hands them to on_frame. Never
+  // throws for what happens in the frame (see above). No heap allocation once the first frames
+  // ran (records are reserved up front, or not kept), except for monitor events and stop
+  // intervals on state changes, exception texts, and what on_frame does.
   void step();
+  // The records of the frame step() ran last (index == framesDone() − 1); before the first
+  // step, an empty view.
+  const FrameView& lastFrame() const;
+  // What became of actor a's measurement in the last frame (its input:<actor> column).
+  Status lastInput(std::size_t actor) const;
   // Runs the remaining frames; returns the records.
   const ReplayResult& run();
 

@@ -46,4 +46,18 @@ void recordCapsules(const scenario::ReplayEngine& engine, CapsuleTrace& trace);
 // as the same float.
 void writeCapsulesCsv(const CapsuleTrace& trace, std::ostream& out);
 
+// capsules.csv as the replay goes, the same text as writeCapsulesCsv over recordCapsules, in
+// memory of one frame: call write(engine) after each step.
+class CapsuleCsvWriter {
+ public:
+  CapsuleCsvWriter(const scenario::ReplayEngine& engine, std::ostream& out);  // writes the header
+  void write(const scenario::ReplayEngine& engine);
+
+ private:
+  CapsuleTrace names_;        // names and rest radii only
+  std::vector<float> row_;    // the last frame's capsules (kept for actors not updated)
+  std::size_t frames_ = 0;
+  std::ostream& out_;
+};
+
 }  // namespace hriprox::io
