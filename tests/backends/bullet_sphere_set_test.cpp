@@ -16,7 +16,9 @@
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/model_file.hpp"
+#include "hriprox/io/scenario.hpp"
 #include "hriprox/testing/random_scenes.hpp"
+#include "volume/mesh_builders.hpp"
 
 namespace hriprox {
 namespace {
@@ -125,31 +127,36 @@ TEST(SphereSetModels, PublishedSphereCounts) {
   EXPECT_EQ(dynamic_cast<BulletBackend&>(*backend).sphereCount(backend->addActor("robot", kRobot)), 48u);
 }
 
-// The largest nominal excess each model file quotes, on the real model files at rest.
-TEST(SphereSetModels, NominalExcessOfTheModelFiles) {
+// The largest covering excess each model file quotes, at rest: the human at the lengths of the
+// replayed capture (the assembly scenario's human, for which the counts were split) and at
+// gypsy18's nominal lengths, the robot's capsules at pa10.yaml's bones.
+TEST(SphereSetModels, QuotedExcessOfTheModelFiles) {
   const std::string models = HRIPROX_SOURCE_DIR "/models/";
-  // The robot's values are quoted for the bone-bound bones the counts were balanced on and
-  // for the mesh-fitted bones of pa10.yaml.
-  for (const auto& [name, human_mm, robot_mm, fitted_mm] :
-       {std::tuple{"bullet_2380", 16.2, 4.7, 19.5}, std::tuple{"bullet_1886", 39.1, 3.2, 8.0}}) {
+  const std::shared_ptr<const scenario::Scenario> assembly = io::readScenario(models + "scenarios/assembly.yaml");
+  const Skeleton* capture = nullptr;
+  for (const scenario::ActorSpec& a : assembly->actors)
+    if (a.kind == scenario::ActorKind::Human) capture = a.skeleton.get();
+  ASSERT_NE(capture, nullptr);
+  const Skeleton nominal = io::loadSkeleton(models + "human/gypsy18.yaml");
+  const Skeleton pa10 = io::loadSkeleton(models + "robots/pa10.yaml");
+  for (const auto& [name, capture_mm, nominal_mm, robot_mm] :
+       {std::tuple{"bullet_2380", 16.1, 26.6, 4.7}, std::tuple{"bullet_1886", 39.8, 47.2, 3.2}}) {
     auto backend = makeBackend(name);
     const auto& bullet = dynamic_cast<const BulletBackend&>(*backend);
-    for (const auto& [file, quoted_mm] : {std::pair{"human/gypsy18.yaml", human_mm},
-                                          std::pair{"robots/pa10_bone_bound.yaml", robot_mm},
-                                          std::pair{"robots/pa10.yaml", fitted_mm}}) {
-      const Skeleton s = io::loadSkeleton(models + file);
-      std::vector<double> q(s.coordinateCount(), 0.0);
-      std::vector<Eigen::Isometry3d> poses(s.nodes().size());
-      std::vector<Capsule> caps(s.bones().size());
-      forwardKinematics(s, q, Eigen::Isometry3d::Identity(), poses);
-      boneCapsules(s, poses, caps);
+    for (const auto& [s, label, quoted_mm] : {std::tuple{capture, "capture", capture_mm}, std::tuple{&nominal, "nominal", nominal_mm},
+                                              std::tuple{&pa10, "pa10", robot_mm}}) {
+      std::vector<double> q(s->coordinateCount(), 0.0);
+      std::vector<Eigen::Isometry3d> poses(s->nodes().size());
+      std::vector<Capsule> caps(s->bones().size());
+      forwardKinematics(*s, q, Eigen::Isometry3d::Identity(), poses);
+      boneCapsules(*s, poses, caps);
       std::vector<std::string> names;
-      for (const Bone& b : s.bones()) names.push_back(b.name);
-      const ActorId id = backend->addActor(file, names);
+      for (const Bone& b : s->bones()) names.push_back(b.name);
+      const ActorId id = backend->addActor(label, names);
       backend->updateActor(id, caps);
       double worst = 0.0;
       for (std::uint32_t i = 0; i < names.size(); ++i) worst = std::max(worst, bullet.coveringExcess(id, i));
-      EXPECT_NEAR(1000.0 * worst, quoted_mm, 0.05) << name << " " << file;
+      EXPECT_NEAR(1000.0 * worst, quoted_mm, 0.05) << name << " " << label;
       // Faster motion, larger dynamic radii: the excess does not grow.
       for (Capsule& c : caps) c.radius += 0.05;
       backend->updateActor(id, caps);
@@ -276,6 +283,61 @@ TEST(SphereSetModels, BadFilesAreRefusedWithLineAndKey) {
   }
   options.spheres_per_link = -1;
   EXPECT_THROW(makeBackend("bullet", options), InputError);
+}
+
+// A link with its mesh and mesh-fitted spheres in the model uses those spheres (their own
+// count, placed by the link pose, inflated by the motion term); without the mesh it covers its
+// capsule with the model's count. Bad link_spheres are refused with line and key.
+TEST(SphereSetModels, MeshFittedSpheresReplaceTheCoveringOfAMeshedLink) {
+  TempFile f(
+      "name: m\nactors:\n  robot:\n    base: 2\n    S1: 3\nlink_spheres:\n  base:\n    - [0, 0, 0.1, 0.2]\n"
+      "    - [0, 0, 0.3, 0.1]\n    - [0, 0, 0.5, 0.1]\n");
+  BackendOptions options;
+  options.sphere_model = f.path();
+  auto backend = makeBackend("bullet", options);
+  auto& bullet = dynamic_cast<BulletBackend&>(*backend);
+  const ActorId r = backend->addActor("robot", kRobot);
+  const std::array<std::string, 1> probe_link{"p"};
+  const ActorId p = backend->addActor("probe", probe_link);
+  EXPECT_EQ(bullet.sphereCount(r, 0), 2);
+  EXPECT_EQ(bullet.sphereCount(r), 2u + 3u + 6u * 4u);
+  backend->setLinkMesh(r, 0, std::make_shared<const volumes::TriangleMesh>(testing::box({-0.1, -0.1, 0}, {0.1, 0.1, 0.6})));
+  EXPECT_EQ(bullet.sphereCount(r, 0), 3);
+  EXPECT_EQ(bullet.sphereCount(r, 1), 3);
+  EXPECT_TRUE(std::isinf(bullet.coveringExcess(r, 0)));
+  // Base at x = 1 with a motion term of 0.05; a point probe 0.5 below the base frame.
+  std::vector<Capsule> caps(kRobot.size(), Capsule{{5, 5, 5}, {5, 5, 5}, 0.01});
+  std::vector<double> surface(kRobot.size(), 0.01);
+  std::vector<Eigen::Isometry3d> poses(kRobot.size(), Eigen::Isometry3d::Identity());
+  poses[0].translation() = Vector3d(1, 0, 0);
+  caps[0] = Capsule{{1, 0, 0}, {1, 0, 0.6}, 0.16};
+  surface[0] = 0.11;
+  backend->updateActor(r, caps, surface, poses);
+  const Capsule point{{1, 0, -0.5}, {1, 0, -0.5}, 0.0};
+  backend->updateActor(p, std::span(&point, 1));
+  DistanceResult res;
+  backend->distance(r, p, {}, res);
+  ASSERT_TRUE(res.found);
+  EXPECT_NEAR(res.minimum.distance, 0.6 - 0.2 - 0.05, 1e-12);
+  EXPECT_EQ(res.minimum.a.link, 0u);
+  // The mesh removed: the capsule covering again.
+  backend->setLinkMesh(r, 0, nullptr);
+  EXPECT_EQ(bullet.sphereCount(r, 0), 2);
+  EXPECT_FALSE(std::isinf(bullet.coveringExcess(r, 0)));
+  for (const auto& [text, line, field] :
+       {std::tuple{"name: m\nactors: {robot: {base: 1}}\nlink_spheres:\n  S1:\n    - [0, 0, 0, 1]\n", 4, "link_spheres/S1"},
+        std::tuple{"name: m\nactors: {robot: {base: 1}}\nlink_spheres:\n  base:\n    - [0, 0, 0, -1]\n", 5, "link_spheres/base"},
+        std::tuple{"name: m\nactors: {robot: {base: 1}}\nlink_spheres:\n  base:\n    - [0, 0, 1]\n", 5, "link_spheres/base"},
+        std::tuple{"name: m\nactors: {robot: {base: 1}}\nlink_spheres:\n  base: 3\n", 4, "link_spheres/base"}}) {
+    TempFile bad(text);
+    try {
+      loadSphereSetModel(bad.path());
+      ADD_FAILURE() << "expected InputError for " << text;
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.line(), line) << text;
+      EXPECT_EQ(e.field(), field) << text;
+    }
+  }
 }
 
 }  // namespace

@@ -270,22 +270,33 @@ double BulletBackend::coveringExcess(ActorId id, std::uint32_t link) const {
   return impl_->actors[id].link_excess[link];
 }
 
+// Spheres per link: a link that carries its mesh and has mesh-fitted spheres in the model uses
+// those (their own count); every other link covers its capsule with the model's count.
 void BulletBackend::onActorAdded(ActorId id) {
   const Actor& a = actor(id);
   std::vector<int> counts(a.link_names.size(), options_.spheres_per_link);
   if (options_.model) counts = options_.model->countsFor(a.link_names, options_.spheres_per_link);
-  impl_->add(id, counts);
-  BtActor& ba = impl_->get(id);
-  ba.fixed.assign(a.link_names.size(), nullptr);
+  std::vector<const std::vector<Sphere>*> fixed(a.link_names.size(), nullptr);
   if (options_.model)
     for (std::size_t l = 0; l < a.link_names.size(); ++l) {
       const std::vector<Sphere>* s = options_.model->linkSpheres(a.link_names[l]);
-      if (s && static_cast<int>(s->size()) == counts[l]) ba.fixed[l] = s;
+      if (s && l < a.meshes.size() && a.meshes[l]) {
+        fixed[l] = s;
+        counts[l] = static_cast<int>(s->size());
+      }
     }
+  impl_->add(id, counts);
+  impl_->get(id).fixed = std::move(fixed);
   onActorUpdated(id);
 }
 
-void BulletBackend::onLinkMeshChanged(ActorId id, std::uint32_t) { onActorUpdated(id); }
+void BulletBackend::onLinkMeshChanged(ActorId id, std::uint32_t link) {
+  const BtActor& ba = impl_->get(id);
+  const Actor& a = actor(id);
+  const bool wants = options_.model && options_.model->linkSpheres(a.link_names[link]) && a.meshes[link];
+  if (wants != (ba.fixed[link] != nullptr)) onActorAdded(id);  // the link changes representation
+  else onActorUpdated(id);
+}
 
 void BulletBackend::onActorRemoved(ActorId id) { impl_->release(impl_->get(id)); }
 

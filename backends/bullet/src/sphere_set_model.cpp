@@ -95,9 +95,8 @@ SphereSetModel loadSphereSetModel(const std::string& path) {
       const std::string field = "link_spheres/" + link_name;
       if (!seen.contains(link_name))
         throw InputError(path, line(link.first), field, "a link that 'actors' gives a count");
-      if (!link.second.IsSequence() || static_cast<int>(link.second.size()) != seen[link_name])
-        throw InputError(path, line(link.second), field,
-                         "a list of " + std::to_string(seen[link_name]) + " spheres (the link's count)");
+      if (!link.second.IsSequence() || link.second.size() < 1 || link.second.size() > 10000)
+        throw InputError(path, line(link.second), field, "a list of 1 to 10000 spheres [x, y, z, r]");
       std::vector<Sphere> spheres;
       for (const auto& s : link.second) {
         double v[4] = {0, 0, 0, 0};

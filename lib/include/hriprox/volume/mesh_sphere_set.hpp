@@ -1,9 +1,30 @@
-// Sphere sets fitted to a link's real geometry: k spheres whose union contains the solid a
-// closed triangle mesh bounds (so every triangle, not only the vertices), with a proven bound on
-// how far the union reaches beyond the solid; and the split of a total sphere count over the
-// links of a robot that keeps the largest such bound small.
+// Sphere sets fitted to a link's real geometry: k spheres whose union contains every triangle
+// of a closed triangle mesh (and a grid of points inside its solid), with a proven bound on how
+// far the union reaches beyond the solid; and the split of a total sphere count over the links
+// of a robot that keeps the largest such bound small.
+//
+// The fit (MeshSphereFitter), a greedy set cover with exact containment:
+//  1. Pieces: every triangle is cut into n² congruent pieces (n = ⌈longest edge / piece_edge⌉).
+//     A ball holds a triangle iff it holds its three corners (a ball is convex), so a set of
+//     balls in which each piece lies wholly in one ball holds every triangle: no sampling gap.
+//  2. Interior: the points of a cubic grid (spacing g) inside the solid (winding number) are
+//     items too. Every component of space minus the union lies wholly inside or wholly outside
+//     the solid (its boundary, the mesh, is covered), and one inside the solid holds no grid
+//     point, hence no ball of radius g·√3/2: a capsule at least that thick that lies inside the
+//     solid meets the union, so the sphere-set distance is <= 0 whenever the mesh's is.
+//  3. Candidates: the grid points inside the solid and the mesh vertices, each with its depth
+//     δ (exact distance to the surface, 0 for a vertex). A candidate of excess e has radius
+//     δ + e. For a trial e the greedy cover picks, while items are uncovered, the candidate
+//     holding the most of them; the smallest e (bisection, to `tolerance`) at which it needs at
+//     most k balls is kept.
+//  4. Refinement: each item goes to the chosen ball where it forces the least excess, each
+//     centre is moved by a pattern search to lower max(distance to its items' corners) −
+//     depth(centre), three rounds. Radii are then the exact largest distance to their items'
+//     corners (plus 1 nm against rounding), and the excess is measured by sphereSetExcess.
 #pragma once
 
+#include <cstddef>
+#include <memory>
 #include <vector>
 
 #include "hriprox/geometry.hpp"
@@ -20,22 +41,52 @@ struct MeshSphereSet {
   // gives the same). A sphere-set distance is therefore below the surface distance by at most
   // this excess (plus the other side's).
   double excess = 0.0;
+  // Spacing g of the interior grid the union holds (MeshSphereFitter, step 2; 0 if none): a
+  // capsule of radius >= g·√3/2 inside the solid meets the union.
+  double grid_spacing = 0.0;
 };
 
 // The excess bound above for given spheres (brute force over the triangles).
 double sphereSetExcess(const std::vector<Sphere>& spheres, const TriangleMesh& mesh);
 
-// k >= 1 spheres covering the solid of `mesh`: coverMeshWithSpheres (k slabs across a line,
-// each bounded by the minimal enclosing sphere of its clipped triangles, which contains the
-// solid's part in the slab) along each of the mesh's three principal axes; the set with the
-// smallest excess is kept. Throws InputError for k < 1 or a bad mesh.
-MeshSphereSet fitSpheresToMesh(const TriangleMesh& mesh, int k);
+struct MeshCoverOptions {
+  double piece_edge = 0.01;   // m: longest edge of a triangle piece (step 1)
+  double grid_spacing = 0.0;  // m: interior grid g (step 2); 0 picks the spacing of about
+                              // `grid_points` points over the mesh's bounding box
+  int grid_points = 4000;
+  double tolerance = 2e-4;    // m: bisection on the excess (step 3)
+};
 
-// Splits `total` spheres over the meshes (at least one each): starting from one sphere per
-// mesh, each further sphere goes to the mesh whose current set has the largest excess. Returns
-// the fitted sets in mesh order, each with exactly the spheres handed to it: where more slabs
-// would not lower the excess (the slab fit is not monotone in k) or a slab is empty, the set
-// repeats a sphere. Throws InputError when total < meshes.size().
-std::vector<MeshSphereSet> splitSpheresOverMeshes(const std::vector<const TriangleMesh*>& meshes, int total);
+// Throws InputError naming `field` for a bad mesh or options.
+class MeshSphereFitter {
+ public:
+  explicit MeshSphereFitter(const TriangleMesh& mesh, const MeshCoverOptions& options = {});
+  ~MeshSphereFitter();
+  MeshSphereFitter(MeshSphereFitter&&) noexcept;
+  MeshSphereFitter& operator=(MeshSphereFitter&&) noexcept;
+
+  // At most k >= 1 spheres (fewer when fewer already reach the smallest excess found).
+  MeshSphereSet fit(int k) const;
+
+  double gridSpacing() const;        // g of step 2, m
+  std::size_t pieceCount() const;    // triangle pieces of step 1
+  std::size_t interiorPointCount() const;  // grid points inside the solid
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// MeshSphereFitter(mesh, options).fit(k).
+MeshSphereSet fitSpheresToMesh(const TriangleMesh& mesh, int k, const MeshCoverOptions& options = {});
+
+// Splits `total` spheres over the meshes (at least one each) to keep the largest excess small:
+// starting from one sphere per mesh, further spheres go to the mesh with the largest excess
+// whose fit improves with at most 4 more (the greedy cover is not monotone in k), the fewest
+// that improve it; if none does, the worst takes the rest and repeats a sphere. Each set has
+// exactly the spheres handed to it. Throws InputError when
+// total < meshes.size().
+std::vector<MeshSphereSet> splitSpheresOverMeshes(const std::vector<const TriangleMesh*>& meshes, int total,
+                                                  const MeshCoverOptions& options = {});
 
 }  // namespace hriprox::volumes

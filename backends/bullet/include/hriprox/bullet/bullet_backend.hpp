@@ -5,8 +5,10 @@
 // the deepest sphere pair's and may be shallower than the capsules'; and it is below the
 // capsule distance by at most the two links' covering excess (coveringExcess()).
 // A link that carries its mesh (setLinkMesh) and whose sphere-set model lists mesh-fitted
-// spheres for it (link_spheres) uses those instead, placed by the link pose: then the sphere
-// distance is conservative against the mesh, below it by at most the model's stated excess.
+// spheres for it (link_spheres) uses those instead, as many as are listed, placed by the link
+// pose and inflated by the link's motion term (capsule radius − surface radius): then the
+// sphere distance is conservative against the mesh, below it by at most the model's stated
+// excess. Giving or removing such a mesh rebuilds the actor's spheres (sphereCount changes).
 #pragma once
 
 #include <memory>

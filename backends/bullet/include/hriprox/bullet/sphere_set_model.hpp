@@ -31,8 +31,9 @@ struct SphereSetModel {
   std::vector<int> countsFor(const std::vector<std::string>& link_names, int fallback) const;
 
   // Spheres fixed in a link's own frame (the frame of its mesh), by link name, as `hriprox
-  // spheres` fits them to the link meshes (top-level `link_spheres:`); each listed link has as
-  // many as its count above. Bullet uses them for a link that carries its mesh.
+  // spheres` fits them to the link meshes (top-level `link_spheres:`). Bullet uses them, as
+  // many as are listed, for a link that carries its mesh; the count above is for the covering
+  // of the link's capsule, used when it has none.
   std::vector<std::pair<std::string, std::vector<Sphere>>> link_spheres;
   const std::vector<Sphere>* linkSpheres(std::string_view link) const;  // null when not listed
 };
