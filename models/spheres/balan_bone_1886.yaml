@@ -50,15 +50,15 @@ actors:
     right_thigh:     3   # L 0.422 m, r 0.1151 m: excess 31.0 mm; nominal L 0.412 m: 29.8 mm
     right_shin:      4   # L 0.434 m, r 0.0706 m: excess 24.8 mm; nominal L 0.414 m: 22.9 mm
     right_foot:      3   # L 0.258 m, r 0.0555 m: excess 21.7 mm; nominal L 0.216 m: 16.4 mm
-  robot:  # 41 spheres covering the capsules, largest excess 3.2 mm; with its meshes 41 on the meshes (link_spheres), largest excess 48.4 mm
-    base:  5   # capsule L 0.200 m, r 0.1150 m: excess 2.6 mm; BASE.stl: 5 spheres, excess 45.4 mm (g 14.0 mm)
-    S1:    3   # capsule L 0.115 m, r 0.1482 m: excess 2.5 mm; J1.stl: 11 spheres, excess 47.7 mm (g 14.2 mm)
-    S2:    7   # capsule L 0.280 m, r 0.0977 m: excess 2.6 mm; J2.stl: 3 spheres, excess 38.3 mm (g 11.7 mm)
-    S3:    4   # capsule L 0.170 m, r 0.1130 m: excess 3.2 mm; J3.stl: 6 spheres, excess 48.4 mm (g 11.0 mm)
-    E1:    7   # capsule L 0.250 m, r 0.0708 m: excess 2.9 mm; J4.stl: 3 spheres, excess 26.4 mm (g 9.1 mm)
-    E2:    6   # capsule L 0.250 m, r 0.0931 m: excess 3.1 mm; J5.stl: 9 spheres, excess 47.0 mm (g 11.0 mm)
-    W1:    3   # capsule L 0.080 m, r 0.1492 m: excess 1.3 mm; J6.stl: 3 spheres, excess 23.4 mm (g 7.2 mm)
-    W2:    6   # capsule L 0.160 m, r 0.0428 m: excess 2.7 mm; J7.stl: 1 sphere, excess 36.4 mm (g 5.5 mm)
+  robot:  # 41 spheres covering the capsules, largest excess 2.1 mm; with its meshes 41 on the meshes (link_spheres), largest excess 48.4 mm
+    base:  4   # capsule L 0.115 m, r 0.1245 m: excess 1.4 mm; BASE.stl: 5 spheres, excess 45.4 mm (g 14.0 mm)
+    S1:    2   # capsule L 0.044 m, r 0.1407 m: excess 1.5 mm; J1.stl: 11 spheres, excess 47.7 mm (g 14.2 mm)
+    S2:    6   # capsule L 0.205 m, r 0.0960 m: excess 2.1 mm; J2.stl: 3 spheres, excess 38.3 mm (g 11.7 mm)
+    S3:    3   # capsule L 0.080 m, r 0.1077 m: excess 1.7 mm; J3.stl: 6 spheres, excess 48.4 mm (g 11.0 mm)
+    E1:    7   # capsule L 0.200 m, r 0.0707 m: excess 1.9 mm; J4.stl: 3 spheres, excess 26.4 mm (g 9.1 mm)
+    E2:    7   # capsule L 0.200 m, r 0.0854 m: excess 1.6 mm; J5.stl: 9 spheres, excess 47.0 mm (g 11.0 mm)
+    W1:    6   # capsule L 0.141 m, r 0.0570 m: excess 1.6 mm; J6.stl: 3 spheres, excess 23.4 mm (g 7.2 mm)
+    W2:    6   # capsule L 0.139 m, r 0.0430 m: excess 2.1 mm; J7.stl: 1 sphere, excess 36.4 mm (g 5.5 mm)
 # The bounds above in metres, for tests and tools: the mesh excess and grid spacing of each
 # robot link, and the human's excess at the replayed lengths.
 fit:

@@ -140,7 +140,7 @@ TEST(SphereSetModels, QuotedExcessOfTheModelFiles) {
   const Skeleton nominal = io::loadSkeleton(models + "human/gypsy18.yaml");
   const Skeleton pa10 = io::loadSkeleton(models + "robots/pa10.yaml");
   for (const auto& [name, capture_mm, nominal_mm, robot_mm] :
-       {std::tuple{"bullet_2380", 16.1, 26.6, 4.7}, std::tuple{"bullet_1886", 39.8, 47.2, 3.2}}) {
+       {std::tuple{"bullet_2380", 16.1, 26.6, 3.2}, std::tuple{"bullet_1886", 39.8, 47.2, 2.1}}) {
     auto backend = makeBackend(name);
     const auto& bullet = dynamic_cast<const BulletBackend&>(*backend);
     for (const auto& [s, label, quoted_mm] : {std::tuple{capture, "capture", capture_mm}, std::tuple{&nominal, "nominal", nominal_mm},

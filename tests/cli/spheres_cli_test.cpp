@@ -92,7 +92,7 @@ TEST_F(SpheresCli, HelpAndBadArguments) {
   r = run("spheres --name x --robot-spheres 35 --human-spheres 68 --robot '" + (dir_ / "none.yaml").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("none.yaml"), std::string::npos) << r.err;
-  r = run("spheres --name x --robot-spheres 35 --human-spheres 68 --robot '" + kModels + "robots/pa10_fitted.yaml'");
+  r = run("spheres --name x --robot-spheres 35 --human-spheres 68 --robot '" + kModels + "human/gypsy18.yaml'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("mesh"), std::string::npos) << r.err;
 }
