@@ -130,6 +130,53 @@ TEST_F(ReplayCli, WritesFramesEventsSummaryAndPlots) {
   }
 }
 
+// A replay that keeps no frames (longer than --viewer-frames) streams every file: the same
+// frames.csv but for the three time columns, the same capsules.csv, events.json and summary
+// (but for the times), and no viewer.html.
+TEST_F(ReplayCli, AStreamedReplayWritesTheSameFiles) {
+  const fs::path kept = dir_ / "kept", streamed = dir_ / "streamed";
+  const std::string scenario = "'" + kScenarios + "/crossing.yaml' --no-plots --out '";
+  const CommandRun a = runCli("replay " + scenario + kept.string() + "'");
+  const CommandRun b = runCli("replay " + scenario + streamed.string() + "' --viewer-frames 100");
+  ASSERT_EQ(a.status, 0) << a.output;
+  ASSERT_EQ(b.status, 0) << b.output;
+  EXPECT_FALSE(fs::exists(streamed / "viewer.html"));
+  if (fs::exists(kept / "viewer.html")) {
+    EXPECT_NE(b.output.find("no viewer.html: 241 frames, more than --viewer-frames 100"), std::string::npos)
+        << b.output;
+  }
+  // frames.csv without frame_us, query_us, frame_cpu_us (wall and CPU times differ run to run).
+  const auto untimed = [](const std::string& text) {
+    std::istringstream in(text);
+    std::string out, line;
+    std::vector<std::size_t> drop;
+    for (bool header = true; std::getline(in, line); header = false) {
+      std::vector<std::string> f;
+      std::stringstream ss(line);
+      for (std::string x; std::getline(ss, x, ',');) f.push_back(x);
+      if (header)
+        for (std::size_t i = 0; i < f.size(); ++i)
+          if (f[i] == "frame_us" || f[i] == "query_us" || f[i] == "frame_cpu_us") drop.push_back(i);
+      for (std::size_t i = 0; i < f.size(); ++i)
+        if (std::find(drop.begin(), drop.end(), i) == drop.end()) out += f[i] + ",";
+      out += "\n";
+    }
+    return out;
+  };
+  const std::string frames = slurp(kept / "frames.csv");
+  EXPECT_EQ(std::count(frames.begin(), frames.end(), '\n'), 242);
+  EXPECT_EQ(untimed(slurp(streamed / "frames.csv")), untimed(frames));
+  EXPECT_EQ(slurp(streamed / "capsules.csv"), slurp(kept / "capsules.csv"));
+  EXPECT_EQ(slurp(streamed / "events.json"), slurp(kept / "events.json"));
+  auto summary = [](const fs::path& p) {
+    nlohmann::json j = nlohmann::json::parse(slurp(p / "summary.json"));
+    for (const char* k : {"frame_time_s", "query_time_s", "frame_cpu_time_s"}) j.erase(k);
+    return j;
+  };
+  EXPECT_EQ(summary(streamed), summary(kept));
+  EXPECT_EQ(summary(kept)["frames"], 241);
+}
+
 // --separation: the threshold column holds S_p, at least v_h (T_r + T_s) = 0.64 m with the
 // ISO defaults, and more whenever the robot moves towards the human (approach.yaml: it
 // reaches out towards the operator).

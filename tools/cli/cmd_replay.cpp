@@ -28,6 +28,7 @@ struct ReplayArgs {
   std::string robot_speed;
   std::string radius;
   std::string motion_limits;
+  std::size_t viewer_frames = kViewerMaxFrames;
 };
 
 // The scenario with every human's radius model replaced (reachable: limits from `limits`, by
@@ -77,7 +78,8 @@ void runReplayCommand(const ReplayArgs& args) {
     if (sc->monitor.scaling)
       std::printf("speed scaling: creep %g, margin %g m\n", sc->monitor.scaling->creep, sc->monitor.scaling->margin);
   }
-  const ReplayRun run = runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")", args.out);
+  const ReplayRun run =
+      runReplay(sc, args.backend, "replay " + sc->name + " (" + args.backend + ")", args.out, args.viewer_frames);
   const scenario::ReplayResult& r = run.result;
   const std::string page = run.kept_frames ? writeViewerPage(*sc, r, run.capsules, args.out) : std::string();
   std::printf("%s with %s: %zu frames of %g s\n", sc->name.c_str(), args.backend.c_str(), r.summary.frames, r.period);
@@ -95,8 +97,8 @@ void runReplayCommand(const ReplayArgs& args) {
               scenario::meanPairTests(r), t.wall.median * 1e6, t.wall.p99 * 1e6, t.wall.max * 1e6,
               t.cpu.median * 1e6, t.cpu.p99 * 1e6);
   if (!run.kept_frames && viewerAvailable())
-    std::printf("  no viewer.html: %zu frames, the page holds at most %zu (frames.csv and capsules.csv have them all)\n",
-                r.summary.frames, kViewerMaxFrames);
+    std::printf("  no viewer.html: %zu frames, more than --viewer-frames %zu (frames.csv and capsules.csv hold them all)\n",
+                r.summary.frames, args.viewer_frames);
   if (!args.no_plots) {
     const PlotOutcome plots = writeReplayPlots(*sc, r, args.out);
     if (!plots.rendered) std::printf("  %s\n", plots.note.c_str());
@@ -117,6 +119,10 @@ const bool registered = registerCommand(
       sub.add_option("--backend", args->backend, "Proximity backend: " + names)->capture_default_str();
       sub.add_option("--out", args->out, "Output directory")->capture_default_str();
       sub.add_flag("--no-plots", args->no_plots, "Do not render plots");
+      sub.add_option("--viewer-frames", args->viewer_frames,
+                     "Write viewer.html for replays of at most this many frames (0: never); the page holds every "
+                     "frame, so the replay keeps them in memory for it")
+          ->capture_default_str();
       sub.add_flag("--separation", args->separation,
                    "Stop at the ISO/TS 15066 protective separation distance for the robot's speed instead of the "
                    "fixed threshold (the scenario's monitor.separation, else v_h 1.6 m/s, T_r 0.1 s, T_s 0.3 s)");
@@ -145,7 +151,7 @@ const bool registered = registerCommand(
           "  capsules.csv  one row per frame and link: frame, time, link, ax..bz (end points, m), radius\n"
           "                (dynamic, m), surface_radius (m): the capsules the backend held\n"
           "  viewer.html   the replay in 3D, one self-contained page: open it in a browser (replays of\n"
-          "                at most " + std::to_string(kViewerMaxFrames) + " frames: the page holds them all)\n"
+          "                at most --viewer-frames frames: the page holds them all)\n"
           "  *.png, *.svg  radii (paper Figs. 6, 7), rates (Fig. 4), distance (needs gnuplot)\n"
           "frames.csv and capsules.csv are written as the replay goes: memory does not grow with the\n"
           "length of the replay, but for the frames the page holds.");

@@ -33,11 +33,11 @@ bool commandWorks(const std::string& command) { return std::system((command + " 
 }  // namespace
 
 ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> sc, const std::string& backend,
-                    const std::string& label, const std::string& dir) {
+                    const std::string& label, const std::string& dir, std::size_t viewer_frames) {
   scenario::ReplayOptions options;
   ProgressBar bar(label, "frames");
   options.progress = bar.callback();
-  options.keep_frames = viewerAvailable() && sc->frameCount() <= kViewerMaxFrames;
+  options.keep_frames = viewerAvailable() && sc->frameCount() <= viewer_frames;
   ReplayRun run;
   run.kept_frames = options.keep_frames;
   scenario::ReplayEngine engine(std::move(sc), makeBackend(backend), std::move(options));

@@ -14,8 +14,8 @@
 namespace hriprox::cli {
 
 // The 3D replay page holds every frame, so the frames are kept in memory for it only up to
-// this many (30 minutes at the scenarios' 20 Hz; about 1 kB a frame in memory and in the
-// page for the assembly cell): a longer replay streams and has no page.
+// this many (30 minutes at the scenarios' 20 Hz; the assembly cell's page is 5.7 MB for its
+// 2001 frames, so some 100 MB at this length): a longer replay streams and has no page.
 inline constexpr std::size_t kViewerMaxFrames = 36000;
 
 struct ReplayRun {
@@ -28,11 +28,12 @@ struct ReplayRun {
 // Replays `scenario` with the backend called `backend` and writes `dir`/frames.csv and
 // capsules.csv as it goes, then events.json and summary.json (io::ReplayFilesWriter): memory
 // does not grow with the frames. The frames and capsules are kept as well when the replay page
-// can be written (hriprox built with it, at most kViewerMaxFrames frames). On a terminal
+// can be written (hriprox built with it, at most `viewer_frames` frames). On a terminal
 // (standard error) a progress bar appears once the run has taken longer than a second;
 // otherwise it is quiet. Throws InputError when a file cannot be written.
 ReplayRun runReplay(std::shared_ptr<const scenario::Scenario> scenario, const std::string& backend,
-                    const std::string& label, const std::string& dir);
+                    const std::string& label, const std::string& dir,
+                    std::size_t viewer_frames = kViewerMaxFrames);
 
 struct PlotOutcome {
   bool rendered = false;           // false when gnuplot is missing or failed
