@@ -42,6 +42,7 @@ struct MeshSphereFitter::Impl {
   std::vector<double> depth;      // of each candidate
   std::vector<float> need;        // candidates × items: excess candidate j needs to hold item i
   std::size_t words = 0;          // 64-bit words of an item bitset
+  mutable std::map<int, MeshSphereSet> fitted;  // fit(k) by k
 
   double needExact(const Vector3d& c, double d, std::size_t i) const {
     const auto& it = items[i];
@@ -80,35 +81,84 @@ struct MeshSphereFitter::Impl {
     return chosen;
   }
 
-  // Step 4: assignment, pattern search on the centres, exact radii.
+  // Each item to the centre where it forces the least excess.
+  std::vector<std::vector<std::size_t>> assign(const std::vector<Vector3d>& c, const std::vector<double>& d) const {
+    std::vector<std::vector<std::size_t>> owned(c.size());
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      std::size_t arg = 0;
+      double best = std::numeric_limits<double>::infinity();
+      for (std::size_t s = 0; s < c.size(); ++s) {
+        const double x = needExact(c[s], d[s], i);
+        if (x < best) best = x, arg = s;
+      }
+      owned[arg].push_back(i);
+    }
+    return owned;
+  }
+
+  // Step 4 from the greedy cover's candidates.
   MeshSphereSet refine(const std::vector<std::size_t>& chosen) const {
     std::vector<Vector3d> c;
+    for (std::size_t j : chosen) c.push_back(centres[j]);
+    return refineFrom(std::move(c));
+  }
+
+  // A set of k from one of k − 1: the sphere with the largest excess is replaced by two, seeded
+  // at its two items farthest apart and split between them by 2-means, then refined.
+  MeshSphereSet splitWorst(const MeshSphereSet& prev) const {
+    std::vector<Vector3d> c;
     std::vector<double> d;
-    for (std::size_t j : chosen) c.push_back(centres[j]), d.push_back(depth[j]);
-    std::vector<std::vector<std::size_t>> owned;
-    const auto assign = [&] {
-      owned.assign(c.size(), {});
-      for (std::size_t i = 0; i < items.size(); ++i) {
-        std::size_t arg = 0;
-        double best = std::numeric_limits<double>::infinity();
-        for (std::size_t s = 0; s < c.size(); ++s) {
-          const double x = needExact(c[s], d[s], i);
-          if (x < best) best = x, arg = s;
-        }
-        owned[arg].push_back(i);
-      }
+    for (const Sphere& x : prev.spheres) c.push_back(x.center), d.push_back(depthOf(x.center, mesh));
+    const auto owned = assign(c, d);
+    std::size_t worst = 0;
+    double worst_excess = -std::numeric_limits<double>::infinity();
+    for (std::size_t s = 0; s < c.size(); ++s)
+      for (std::size_t i : owned[s])
+        if (const double x = needExact(c[s], d[s], i); x > worst_excess) worst_excess = x, worst = s;
+    const auto centroid = [&](std::size_t i) {
+      return Vector3d((points[items[i][0]] + points[items[i][1]] + points[items[i][2]]) / 3.0);
     };
+    const std::vector<std::size_t>& mine = owned[worst];
+    if (mine.size() < 2) return prev;
+    const auto farthest = [&](const Vector3d& from) {
+      std::size_t arg = mine.front();
+      for (std::size_t i : mine)
+        if ((centroid(i) - from).squaredNorm() > (centroid(arg) - from).squaredNorm()) arg = i;
+      return centroid(arg);
+    };
+    Vector3d a = farthest(c[worst]), b = farthest(a);
+    for (int iter = 0; iter < 8; ++iter) {
+      Vector3d sa = Vector3d::Zero(), sb = Vector3d::Zero();
+      double na = 0, nb = 0;
+      for (std::size_t i : mine) {
+        const Vector3d p = centroid(i);
+        if ((p - a).squaredNorm() <= (p - b).squaredNorm()) sa += p, na += 1;
+        else sb += p, nb += 1;
+      }
+      if (na == 0 || nb == 0) break;
+      a = sa / na, b = sb / nb;
+    }
+    c[worst] = a;
+    c.push_back(b);
+    return refineFrom(std::move(c));
+  }
+
+  // Step 4: assignment, pattern search on the centres, exact radii.
+  MeshSphereSet refineFrom(std::vector<Vector3d> c) const {
+    std::vector<double> d;
+    for (const Vector3d& x : c) d.push_back(depthOf(x, mesh));
+    std::vector<std::vector<std::size_t>> owned;
     const auto cost = [&](std::size_t s, const Vector3d& p, double dp) {
       double worst = -std::numeric_limits<double>::infinity();
       for (std::size_t i : owned[s]) worst = std::max(worst, needExact(p, dp, i));
       return worst;
     };
-    for (int round = 0; round < 3; ++round) {
-      assign();
+    for (int round = 0; round < 4; ++round) {
+      owned = assign(c, d);
       for (std::size_t s = 0; s < c.size(); ++s) {
         if (owned[s].empty()) continue;
         double f = cost(s, c[s], d[s]);
-        for (double step = 0.5 * spacing; step > 2.5e-4; step *= 0.5) {
+        for (double step = spacing; step > 2.5e-4; step *= 0.5) {
           bool moved = true;
           while (moved) {
             moved = false;
@@ -127,7 +177,7 @@ struct MeshSphereFitter::Impl {
         }
       }
     }
-    assign();
+    owned = assign(c, d);
     MeshSphereSet out;
     for (std::size_t s = 0; s < c.size(); ++s) {
       if (owned[s].empty()) continue;
@@ -226,6 +276,7 @@ std::size_t MeshSphereFitter::interiorPointCount() const { return impl_->interio
 MeshSphereSet MeshSphereFitter::fit(int k) const {
   if (k < 1) throw InputError("", 0, "k", "at least one sphere, got " + std::to_string(k));
   const Impl& m = *impl_;
+  if (const auto it = m.fitted.find(k); it != m.fitted.end()) return it->second;
   const std::size_t n_items = m.items.size();
   // Bounds of the bisection: every item needs some candidate (lo); one candidate holding all
   // is always enough (hi).
@@ -252,7 +303,16 @@ MeshSphereSet MeshSphereFitter::fit(int k) const {
       chosen = std::move(c);
     }
   }
-  return m.refine(chosen);
+  MeshSphereSet best = m.refine(chosen);
+  if (k > 1) {
+    // Never worse than k − 1 spheres, and try splitting their worst sphere.
+    const MeshSphereSet fewer = fit(k - 1);
+    MeshSphereSet split = m.splitWorst(fewer);
+    if (split.excess < best.excess) best = std::move(split);
+    if (fewer.excess < best.excess) best = fewer;
+  }
+  m.fitted[k] = best;
+  return best;
 }
 
 MeshSphereSet fitSpheresToMesh(const TriangleMesh& mesh, int k, const MeshCoverOptions& options) {

@@ -21,6 +21,8 @@
 //     centre is moved by a pattern search to lower max(distance to its items' corners) −
 //     depth(centre), three rounds. Radii are then the exact largest distance to their items'
 //     corners (plus 1 nm against rounding), and the excess is measured by sphereSetExcess.
+//  5. fit(k) keeps the best of that, of fit(k − 1) with its worst sphere split in two (2-means
+//     on its items, then step 4) and of fit(k − 1) itself: the excess never grows with k.
 #pragma once
 
 #include <cstddef>
@@ -66,6 +68,7 @@ class MeshSphereFitter {
   MeshSphereFitter& operator=(MeshSphereFitter&&) noexcept;
 
   // At most k >= 1 spheres (fewer when fewer already reach the smallest excess found).
+  // Remembers its results (not thread-safe).
   MeshSphereSet fit(int k) const;
 
   double gridSpacing() const;        // g of step 2, m
