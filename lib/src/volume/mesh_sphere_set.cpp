@@ -43,6 +43,7 @@ struct MeshSphereFitter::Impl {
   std::vector<float> need;        // candidates × items: excess candidate j needs to hold item i
   std::size_t words = 0;          // 64-bit words of an item bitset
   mutable std::map<int, MeshSphereSet> fitted;  // fit(k) by k
+  mutable std::vector<std::uint64_t> cover_scratch;  // greedy(): candidates × item bitsets
 
   double needExact(const Vector3d& c, double d, std::size_t i) const {
     const auto& it = items[i];
@@ -50,33 +51,60 @@ struct MeshSphereFitter::Impl {
   }
 
   // Greedy cover at excess e: the chosen candidates, or empty when more than k are needed.
+  // Each pick is the candidate holding the most uncovered items (the lowest index among equals),
+  // found lazily: gains only fall, so a gain recomputed in this round that is still the largest
+  // in the heap is the largest of all.
   std::vector<std::size_t> greedy(double e, int k) const {
     const std::size_t n_items = items.size(), n_cand = centres.size();
-    std::vector<std::uint64_t> cover(n_cand * words, 0);
+    const float limit = static_cast<float>(e);
+    std::vector<std::uint64_t>& cover = cover_scratch;
+    cover.resize(n_cand * words);
+    struct Entry {
+      std::size_t gain, j, round;
+      bool operator<(const Entry& o) const { return gain != o.gain ? gain < o.gain : j > o.j; }
+    };
+    std::vector<Entry> heap;
+    heap.reserve(n_cand);
     for (std::size_t j = 0; j < n_cand; ++j) {
       const float* row = need.data() + j * n_items;
       std::uint64_t* bits = cover.data() + j * words;
-      for (std::size_t i = 0; i < n_items; ++i)
-        if (row[i] <= e) bits[i >> 6] |= std::uint64_t{1} << (i & 63);
+      std::size_t count = 0;
+      for (std::size_t w = 0; w < words; ++w) {
+        const std::size_t first = w * 64, n = std::min<std::size_t>(64, n_items - first);
+        std::uint64_t word = 0;
+        for (std::size_t b = 0; b < n; ++b) word |= static_cast<std::uint64_t>(row[first + b] <= limit) << b;
+        bits[w] = word;
+        count += static_cast<std::size_t>(std::popcount(word));
+      }
+      if (count > 0) heap.push_back({count, j, 0});
     }
+    std::make_heap(heap.begin(), heap.end());
     std::vector<std::uint64_t> left(words, ~std::uint64_t{0});
     if (n_items % 64) left.back() = (std::uint64_t{1} << (n_items % 64)) - 1;
     std::size_t remaining = n_items;
     std::vector<std::size_t> chosen;
     while (remaining > 0) {
       if (static_cast<int>(chosen.size()) >= k) return {};
-      std::size_t best = 0, best_gain = 0;
-      for (std::size_t j = 0; j < n_cand; ++j) {
-        const std::uint64_t* bits = cover.data() + j * words;
+      const std::size_t round = chosen.size();
+      for (;;) {
+        if (heap.empty()) return {};  // some item no candidate holds at this e
+        std::pop_heap(heap.begin(), heap.end());
+        Entry top = heap.back();
+        heap.pop_back();
+        if (top.round == round) {
+          const std::uint64_t* bits = cover.data() + top.j * words;
+          for (std::size_t w = 0; w < words; ++w) left[w] &= ~bits[w];
+          remaining -= top.gain;
+          chosen.push_back(top.j);
+          break;
+        }
+        const std::uint64_t* bits = cover.data() + top.j * words;
         std::size_t gain = 0;
         for (std::size_t w = 0; w < words; ++w) gain += static_cast<std::size_t>(std::popcount(bits[w] & left[w]));
-        if (gain > best_gain) best_gain = gain, best = j;
+        if (gain == 0) continue;
+        heap.push_back({gain, top.j, round});
+        std::push_heap(heap.begin(), heap.end());
       }
-      if (best_gain == 0) return {};  // some item no candidate holds at this e
-      const std::uint64_t* bits = cover.data() + best * words;
-      for (std::size_t w = 0; w < words; ++w) left[w] &= ~bits[w];
-      remaining -= best_gain;
-      chosen.push_back(best);
     }
     return chosen;
   }
