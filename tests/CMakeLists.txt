@@ -1,27 +1,93 @@
-# GoogleTest suites: one executable per tests/<area>/*_test.cpp, all linked against every
-# hriprox target of this build. Tests find the shared data at ../shared/data relative to the
-# repository root (HRIPROX_SHARED_DATA) and this repository's files at HRIPROX_SOURCE_DIR.
+# GoogleTest suites: one executable per tests/<area>/*_test.cpp, each linked against only the
+# hriprox targets it uses (the table below). Tests find the shared data at ../shared/data
+# relative to the repository root (HRIPROX_SHARED_DATA) and this repository's files at
+# HRIPROX_SOURCE_DIR.
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
 add_library(hriprox_test_support INTERFACE)
-target_link_libraries(hriprox_test_support INTERFACE hriprox::backends hriprox::io hriprox::testing GTest::gtest GTest::gtest_main)
-foreach(_opt ompl)
-  if(TARGET hriprox_${_opt})
-    target_link_libraries(hriprox_test_support INTERFACE hriprox::${_opt})
-  endif()
-endforeach()
+target_link_libraries(hriprox_test_support INTERFACE GTest::gtest GTest::gtest_main)
 target_include_directories(hriprox_test_support INTERFACE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(hriprox_test_support INTERFACE
   HRIPROX_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   HRIPROX_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data"
   HRIPROX_BINARY_DIR="${PROJECT_BINARY_DIR}")
 
+# The hriprox targets a test links (each brings what it depends on: io, testing and the
+# backends bring core, the registry brings every backend): its folder's list, unless the test
+# has a list of its own. A test gets the include paths of these targets alone, so a core test
+# that includes io or a backend does not build: the layering is checked by the build.
+# ompl is optional: the planning tests compile to nothing without it.
+set(_folder_links_analytic   analytic testing)
+set(_folder_links_backends   backends testing)
+set(_folder_links_cli        "")  # they run the built `hriprox`
+set(_folder_links_core       core)
+set(_folder_links_dynamics   core)
+set(_folder_links_fuzz       backends io)
+set(_folder_links_io         io)
+set(_folder_links_kinematics core)
+set(_folder_links_planning   backends ompl)
+set(_folder_links_safety     core)
+set(_folder_links_scenario   backends io)
+set(_folder_links_volume     core)
+
+set(_test_links_pruning_test                backends testing)
+set(_test_links_drake_tangent_test          backends)
+set(_test_links_fcl_mesh_backend_test       backends io)
+set(_test_links_bullet_sphere_set_test      backends io testing)
+set(_test_links_fcl_tuning_test             analytic fcl)
+set(_test_links_coverage_cli_test           io)
+set(_test_links_distance_backends_test      bullet testing)
+set(_test_links_distance_check_test         testing)
+set(_test_links_distance_cli_test           testing)
+set(_test_links_fit_cli_test                io)
+set(_test_links_replay_cli_test             backends)
+set(_test_links_spheres_cli_test            bullet io)
+set(_test_links_capsule_peer_test           testing)
+set(_test_links_kernel_degenerate_test      testing)
+set(_test_links_kernel_property_test        testing)
+set(_test_links_segment_peer_test           testing)
+set(_test_links_smoke_test                  backends)
+set(_test_links_actor_tracker_test          io)
+set(_test_links_recorded_motion_test        io)
+set(_test_links_swept_coverage_test         io)
+set(_test_links_velocity_propagation_test   io)
+set(_test_links_ompl_planning_test          backends io ompl)
+set(_test_links_speed_scale_objective_test  backends io ompl)
+set(_test_links_proximity_service_test      backends)
+set(_test_links_fault_injection_test        backends io)
+set(_test_links_multi_human_test            backends io)
+set(_test_links_soak_test                   backends io)
+set(_test_links_reference_model_test        backends)
+set(_test_links_log_histogram_test          core)
+set(_test_links_motion_source_test          core)
+set(_test_links_scenario_reader_test        io)
+set(_test_links_mesh_sphere_set_test        backends io)
+set(_test_links_pa10_meshes_test            io)
+set(_test_links_volumes_cli_test            io)
+
 file(GLOB_RECURSE _tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 foreach(_t ${_tests})
   get_filename_component(_name ${_t} NAME_WE)
+  get_filename_component(_folder ${_t} DIRECTORY)
+  get_filename_component(_folder ${_folder} NAME)
+  if(DEFINED _test_links_${_name})
+    set(_links ${_test_links_${_name}})
+  elseif(DEFINED _folder_links_${_folder})
+    set(_links ${_folder_links_${_folder}})
+  else()
+    message(FATAL_ERROR "tests/CMakeLists.txt: name the targets tests/${_folder}/${_name}.cpp links "
+                        "(_folder_links_${_folder} or _test_links_${_name})")
+  endif()
   add_executable(${_name} ${_t})
   target_link_libraries(${_name} PRIVATE hriprox_test_support)
+  foreach(_l ${_links})
+    if(TARGET hriprox_${_l})
+      target_link_libraries(${_name} PRIVATE hriprox::${_l})
+    elseif(NOT _l STREQUAL "ompl")
+      message(FATAL_ERROR "tests/CMakeLists.txt: ${_name} links hriprox::${_l}, which this build does not have")
+    endif()
+  endforeach()
   hriprox_warnings(${_name})
   gtest_discover_tests(${_name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
 endforeach()
