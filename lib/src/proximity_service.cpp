@@ -8,6 +8,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/signed_distance.hpp"
+#include "proximity_service_records.hpp"
 
 namespace hriprox {
 namespace {
@@ -29,60 +30,6 @@ bool adjacent(const Skeleton& s, const Bone& a, const Bone& b) {
   return s.nodes()[a.node].parent == b.node || s.nodes()[b.node].parent == a.node;
 }
 
-// Speed bounds for checkMotion, whatever the configuration: how fast a point of bone k can
-// move per unit speed of node m's joint. A rotation moves the points of its own bone at most
-// by their distance from the axis (revolute) or from the joint (Euler angles: |ω| <= Σ|q̇_k|,
-// each column of the rate matrix being a unit axis), and the points of bones further down by
-// at most the chain length to them; a translation moves every point of the subtree by 1.
-struct JointSource {
-  int node = 0;
-  int coordinate = 0;
-  double multiplier = 1.0;
-  bool translation = false;
-};
-
-void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
-                      std::vector<unsigned char>& moves, std::vector<JointSource>& sources) {
-  const auto& nodes = s.nodes();
-  const auto& bones = s.bones();
-  const std::size_t nn = nodes.size(), nb = bones.size();
-  reach_rot.assign(nn * nb, 0.0);
-  moves.assign(nn * nb, 0);
-  for (std::size_t k = 0; k < nb; ++k) {
-    const Bone& b = bones[k];
-    const Node& own = nodes[b.node];
-    // The segment's farther end bounds every point of it (distance to a point or a line is
-    // convex along the segment).
-    double own_reach = std::max(b.start.norm(), b.end.norm());
-    if (own.joint.type == JointType::Revolute) {
-      auto off_axis = [&](const Eigen::Vector3d& p) { return (p - p.dot(own.joint.axis) * own.joint.axis).norm(); };
-      own_reach = std::max(off_axis(b.start), off_axis(b.end));
-    }
-    reach_rot[b.node * nb + k] = own_reach;
-    moves[b.node * nb + k] = 1;
-    double chain = std::max(b.start.norm(), b.end.norm());  // from the current ancestor's origin to the bone's far point
-    for (int m = b.node; nodes[m].parent >= 0; m = nodes[m].parent) {
-      chain += nodes[m].offset.norm();
-      reach_rot[nodes[m].parent * nb + k] = chain;
-      moves[nodes[m].parent * nb + k] = 1;
-    }
-  }
-  sources.clear();
-  for (std::size_t m = 0; m < nn; ++m) {
-    const Node& n = nodes[m];
-    if (n.mimic.coordinate >= 0) {
-      sources.push_back({static_cast<int>(m), n.mimic.coordinate, n.mimic.multiplier,
-                         n.joint.type == JointType::Prismatic});
-      continue;
-    }
-    const int count = coordinateCount(n.joint.type);
-    for (int c = 0; c < count; ++c)
-      sources.push_back({static_cast<int>(m), n.first_coordinate + c, 1.0,
-                         n.joint.type == JointType::Prismatic ||
-                             (n.joint.type == JointType::Free && c < 3)});
-  }
-}
-
 }  // namespace
 
 std::string_view toString(ObjectKind kind) {
@@ -93,41 +40,6 @@ std::string_view toString(ObjectKind kind) {
   }
   return "?";
 }
-
-struct ProximityService::Robot {
-  std::string name;
-  bool alive = true;
-  std::shared_ptr<const Skeleton> skeleton;
-  Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
-  double padding = 0.0;
-  double self_margin = 0.0;
-  ActorId actor = 0;
-  std::vector<double> q;               // current state (what other robots see)
-  std::vector<Capsule> capsules;       // at q, padded
-  std::vector<double> surface_radii;   // per bone, without padding
-  std::vector<unsigned char> ignored;  // per bone
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> self_pairs;
-  // Scratch of the queries, kept so that a warmed-up query does not allocate.
-  std::vector<Eigen::Isometry3d> poses;
-  std::vector<Capsule> query_capsules;
-  // checkMotion: the speed model (see buildMotionModel) and its scratch.
-  std::vector<double> reach_rot;        // [node * bones + bone]
-  std::vector<unsigned char> moves;     // [node * bones + bone]: the joint moves the bone
-  std::vector<JointSource> sources;
-  std::vector<double> q_motion, node_rot, node_trans, link_speed, pair_speed;
-  bool backend_current = true;  // the backend holds `capsules`, not those of a query
-};
-
-struct ProximityService::Human {
-  std::string name;
-  ActorId actor = 0;
-  bool has_frame = false;
-};
-
-struct ProximityService::Obstacle {
-  std::string name;
-  Capsule capsule;
-};
 
 ProximityService::ProximityService(std::unique_ptr<ProximityBackend> backend)
     : backend_(std::move(backend)), layout_(nextLayoutTag()) {
@@ -553,104 +465,6 @@ bool ProximityService::isFree(RobotId robot, std::span<const double> q, double m
   ClearanceResult result;
   query(robot, q, margin, this->robot(robot).self_margin, true, result);
   return !result.found && !result.self_found;
-}
-
-MotionCheck ProximityService::checkMotion(RobotId id, std::span<const double> from,
-                                          std::span<const double> to, double margin,
-                                          double tolerance, std::size_t max_queries) {
-  Robot& r = robot(id);
-  checkConfiguration(r, from);
-  checkConfiguration(r, to);
-  if (std::isnan(margin)) throw InputError("", 0, "margin", "expected a number (m), got NaN");
-  if (!(tolerance > 0.0 && std::isfinite(tolerance)))
-    throw InputError("", 0, "tolerance", "expected a finite distance > 0 (m)");
-  const Skeleton& s = *r.skeleton;
-  const std::size_t nn = s.nodes().size(), nb = s.bones().size();
-
-  // Over the whole motion no point of bone k moves farther than link_speed[k] (m), and bones
-  // i, j of a self pair not farther apart or closer than pair_speed[p]: only the joints
-  // between them change their relative pose.
-  std::fill(r.node_rot.begin(), r.node_rot.end(), 0.0);
-  std::fill(r.node_trans.begin(), r.node_trans.end(), 0.0);
-  for (const JointSource& j : r.sources) {
-    const double change = std::abs(j.multiplier * (to[j.coordinate] - from[j.coordinate]));
-    (j.translation ? r.node_trans : r.node_rot)[j.node] += change;
-  }
-  const auto contribution = [&](std::size_t m, std::size_t k) {
-    return r.node_trans[m] + r.node_rot[m] * r.reach_rot[m * nb + k];
-  };
-  double fastest = 0.0;
-  for (std::size_t k = 0; k < nb; ++k) {
-    double v = 0.0;
-    for (std::size_t m = 0; m < nn; ++m)
-      if (r.moves[m * nb + k]) v += contribution(m, k);
-    r.link_speed[k] = v;
-    fastest = std::max(fastest, v);
-  }
-  for (std::size_t p = 0; p < r.self_pairs.size(); ++p) {
-    const auto [i, j] = r.self_pairs[p];
-    double v = 0.0;
-    for (std::size_t m = 0; m < nn; ++m) {
-      const bool mi = r.moves[m * nb + i], mj = r.moves[m * nb + j];
-      if (mi && !mj) v += contribution(m, i);
-      if (mj && !mi) v += contribution(m, j);
-    }
-    r.pair_speed[p] = v;
-  }
-  if (!std::isfinite(fastest))
-    throw InputError("", 0, r.name, "motion too long to bound (non-finite joint travel)");
-
-  MotionCheck out;
-  out.last_free_fraction = -1.0;  // until the first configuration is found free
-  DistanceRequest request;
-  request.type = QueryType::PerLink;
-  double t = 0.0;
-  while (true) {
-    for (std::size_t i = 0; i < from.size(); ++i)
-      r.q_motion[i] = t >= 1.0 ? to[i] : from[i] + t * (to[i] - from[i]);
-    prepareQuery(id, r.q_motion);
-    ++out.queries;
-    // Largest safe step, as a fraction of the motion: a link with slack d cannot lose it
-    // before the motion has advanced by d / speed. What lies farther than the rest of the
-    // motion can bring it is certified already and not reported.
-    double step = std::numeric_limits<double>::infinity();
-    bool free = true;
-    request.max_distance = margin + fastest * (1.0 - t);
-    const auto against = [&](ActorId other) {
-      backend_->distance(r.actor, other, request, scratch_);
-      for (const PairDistance& p : scratch_.pairs) {
-        const double slack = p.distance - margin;
-        if (!(slack > tolerance)) free = false;
-        const double v = r.link_speed[p.a.link];
-        if (v > 0.0) step = std::min(step, slack / v);
-      }
-    };
-    for (const Human& h : humans_) against(h.actor);
-    for (std::size_t j = 0; j < robots_.size() && free; ++j)
-      if (j != id && robots_[j].alive) against(robots_[j].actor);
-    if (free && has_obstacle_actor_) against(obstacle_actor_);
-    for (std::size_t p = 0; p < r.self_pairs.size() && free; ++p) {
-      const auto [i, j] = r.self_pairs[p];
-      const double slack = signedDistance(r.query_capsules[i], r.query_capsules[j]).distance - r.self_margin;
-      if (!(slack > tolerance)) free = false;
-      if (r.pair_speed[p] > 0.0) step = std::min(step, slack / r.pair_speed[p]);
-    }
-    if (!free) {
-      out.free = false;
-      return out;  // last_free_fraction: the last configuration found free
-    }
-    out.last_free_fraction = t;
-    if (t >= 1.0 || !(step < 1.0 - t)) {
-      out.free = true;
-      out.last_free_fraction = 1.0;
-      return out;
-    }
-    if (out.queries >= max_queries) {
-      out.free = false;  // grazing the margin: not certified within the budget
-      return out;
-    }
-    t = std::min(1.0, t + step);
-  }
 }
 
 bool ProximityService::withinLimits(RobotId id, std::span<const double> q) const {
