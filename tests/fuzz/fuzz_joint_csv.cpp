@@ -6,7 +6,7 @@
 
 #include "fuzz_support.hpp"
 #include "hriprox/io/model_file.hpp"
-#include "hriprox/io/scenario.hpp"
+#include "hriprox/io/joint_csv.hpp"
 
 #ifndef HRIPROX_SOURCE_DIR
 #define HRIPROX_SOURCE_DIR "."

@@ -91,6 +91,33 @@ TEST_F(Cli, PosesFromJointCsv) {
   std::remove(csv.c_str());
 }
 
+// The scenario reader's joint-CSV rules (scenario_reader_test): each coordinate once, times
+// strictly increasing; and for a pose every coordinate has a column.
+TEST_F(Cli, PosesRefuseRepeatedColumnsBadTimesAndMissingCoordinates) {
+  const std::string csv = std::string(HRIPROX_BINARY_DIR) + "/model_cli_bad_joints.csv";
+  const std::string pa10 = "'" + kSource + "/models/robots/pa10.yaml'";
+  const auto poses = [&](const std::string& text) {
+    std::ofstream(csv) << text;
+    return run("poses " + pa10 + " --joints '" + csv + "'");
+  };
+  CommandRun r = poses("time,S1,S2,S3,E1,E2,W1,W2,S2\n0,0,0,0,0,0,0,0,1\n");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(csv + ":1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("column 9"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("'S2' again"), std::string::npos) << r.out;
+  r = poses("time,S1,S2,S3,E1,E2,W1,W2\n0,0,0,0,0,0,0,0\n0.02,0,0,0,0,0,0,0\n0.01,0,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(csv + ":4"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("a time after the previous row's"), std::string::npos) << r.out;
+  r = poses("time,S1,S2,S3,E1,E2,W1,W2\n0,0,0,0,0,0,0,0\n0,0,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find(csv + ":3"), std::string::npos) << r.out;
+  r = poses("time,S1,S2,S3,E1,E2,W1\n0,0,0,0,0,0,0\n");
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_NE(r.out.find("a column for coordinate 'W2'"), std::string::npos) << r.out;
+  std::remove(csv.c_str());
+}
+
 TEST_F(Cli, PosesOfTheMappedCapture) {
   const CommandRun r = run("poses '" + kSource + "/models/human/gypsy18.yaml' --bvh '" + hriprox::testing::dataPath("bvh-assimp/Boxing_Toes.bvh") +
                     "' --map '" + kSource + "/models/bvh/boxing_toes.yaml' --lengths model");

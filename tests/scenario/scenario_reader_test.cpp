@@ -154,6 +154,17 @@ TEST_F(ScenarioFiles, CsvTimesMustIncrease) {
   EXPECT_NE(msg.find("time"), std::string::npos) << msg;
 }
 
+TEST_F(ScenarioFiles, RepeatedCsvColumnIsRefused) {
+  // The joint-CSV reader of `hriprox poses` too (model_cli_test): a second column for S1 would
+  // otherwise overwrite the first.
+  const std::string csv = write("traj.csv", "time,S1,E1,S1\n0,0,0,0.5\n");
+  const std::string path = write("csv.yaml", scenario("    motion: {csv: traj.csv}\n", ""));
+  const std::string msg = errorOf(path);
+  EXPECT_NE(msg.find(csv + ":1"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("column 4"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("'S1' again"), std::string::npos) << msg;
+}
+
 TEST_F(ScenarioFiles, CsvMotionIsReadInRadians) {
   write("traj.csv", "time,S1,E1\n0,0,0\n1,0.5,-0.25\n");
   const auto sc = io::readScenario(write("ok.yaml", scenario("    motion: {csv: traj.csv}\n", "")));

@@ -2,7 +2,6 @@
 // (a BVH capture, a BVH mapped onto a model, or joint coordinates from CSV), as CSV.
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <memory>
 
@@ -10,7 +9,7 @@
 #include "motion_input.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
-#include "hriprox/io/csv.hpp"
+#include "hriprox/io/joint_csv.hpp"
 #include "hriprox/io/model_file.hpp"
 
 namespace hriprox::cli {
@@ -35,38 +34,12 @@ struct Motion {
   std::vector<double> times;
 };
 
+// Every coordinate needs a column: a pose is of the whole skeleton.
 Motion readJointsCsv(Skeleton skeleton, const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "a readable CSV file of joint coordinates");
-  io::CsvReader csv(in, path);
+  io::JointRows rows = io::readJointRows(path, skeleton, io::JointColumns::Every);
   Motion m;
-  const std::size_t n = skeleton.coordinateCount();
-  std::vector<int> column_of(n, -1);
-  bool first = true;
-  while (csv.next()) {
-    if (first) {
-      const auto& h = csv.header();
-      if (h.empty() || h[0] != "time")
-        throw InputError(path, 1, "header", "a header line 'time,<joint name>,...' naming the coordinates");
-      for (std::size_t c = 1; c < h.size(); ++c) {
-        const int k = skeleton.findCoordinate(h[c]);
-        if (k < 0) {
-          std::string names;
-          for (const Coordinate& co : skeleton.coordinates()) names += (names.empty() ? "" : ", ") + co.name;
-          throw InputError(path, 1, h[c], "a coordinate of " + skeleton.name + ": " + names);
-        }
-        if (column_of[static_cast<std::size_t>(k)] >= 0) throw InputError(path, 1, h[c], "each coordinate once");
-        column_of[static_cast<std::size_t>(k)] = static_cast<int>(c);
-      }
-      for (std::size_t k = 0; k < n; ++k)
-        if (column_of[k] < 0) throw InputError(path, 1, "header", "a column for coordinate '" + skeleton.coordinates()[k].name + "'");
-      first = false;
-    }
-    csv.expectFields(n + 1);
-    m.times.push_back(csv.number(0, "time"));
-    for (std::size_t k = 0; k < n; ++k) m.frames.push_back(csv.number(static_cast<std::size_t>(column_of[k])));
-  }
-  if (first) throw InputError(path, 0, "", "a header line and at least one frame");
+  m.times = std::move(rows.times);
+  m.frames = std::move(rows.values);
   m.skeleton = std::move(skeleton);
   return m;
 }
@@ -118,7 +91,8 @@ const bool registered = registerCommand(
           "own motion (nodes: its joints and End Sites <joint>_end). With --bvh, the capture drives\n"
           "the model SOURCE through --map (a models/bvh/*.yaml joint map; without it the names\n"
           "must agree), with segment lengths from the BVH (default) or the model (--lengths).\n"
-          "--joints reads CSV 'time,<coordinate>,...' (radians or metres; `hriprox model` lists\n"
+          "--joints reads CSV 'time,<coordinate>,...', every coordinate once, times increasing\n"
+          "(radians or metres; `hriprox model` lists "
           "the coordinate names). Without a motion: one frame of the zero pose.\n"
           "Output: CSV frame,time,node,x,y,z (seconds, metres, world = the skeleton's base frame),\n"
           "one row per node per frame in model order, 17 significant digits.");

@@ -12,7 +12,6 @@
 #include "hriprox/error.hpp"
 #include "hriprox/io/bvh.hpp"
 #include "hriprox/io/bvh_mapping.hpp"
-#include "hriprox/io/csv.hpp"
 #include "hriprox/io/data_path.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/rate_estimator.hpp"
@@ -450,48 +449,6 @@ std::string checkedName(const Scenario& sc, const Fields& f, const YAML::Node& n
 }
 
 }  // namespace
-
-std::shared_ptr<scenario::JointTable> readJointCsv(const std::string& path, const Skeleton& sk, double angle_scale) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "", "a readable joint-trajectory CSV file");
-  CsvReader csv(in, path);
-  std::vector<std::size_t> columns;  // coordinate of each column after the first
-  std::vector<double> times;
-  std::vector<double> values;
-  const std::size_t n = sk.coordinateCount();
-  bool first = true;
-  while (csv.next()) {
-    if (first) {
-      const auto& header = csv.header();
-      if (header.empty() || header.front() != "time")
-        throw InputError(path, 1, "header", "a header line 'time,<coordinate>,...'");
-      for (std::size_t i = 1; i < header.size(); ++i) {
-        const int c = sk.findCoordinate(header[i]);
-        if (c < 0) {
-          std::string list;
-          for (const Coordinate& co : sk.coordinates()) list += (list.empty() ? "" : ", ") + co.name;
-          throw InputError(path, 1, "column " + std::to_string(i + 1),
-                           "a joint coordinate of model '" + sk.name + "' (" + list + "), got '" + header[i] + "'");
-        }
-        columns.push_back(static_cast<std::size_t>(c));
-      }
-      first = false;
-    }
-    csv.expectFields(columns.size() + 1);
-    const double t = csv.number(0, "time");
-    if (!times.empty() && !(t > times.back()))
-      throw InputError(path, csv.line(), "time", "a time after the previous row's (" + std::to_string(times.back()) + " s)");
-    times.push_back(t);
-    values.resize(values.size() + n, 0.0);
-    double* row = values.data() + values.size() - n;
-    for (std::size_t i = 0; i < columns.size(); ++i) {
-      const std::size_t c = columns[i];
-      row[c] = csv.number(i + 1) * (sk.coordinates()[c].angular ? angle_scale : 1.0);
-    }
-  }
-  if (times.empty()) throw InputError(path, csv.line(), "", "a header and at least one row of joint coordinates");
-  return std::make_shared<scenario::JointTable>(std::move(times), std::move(values), n);
-}
 
 std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const std::string& source,
                                                   const std::string& base_dir) {
