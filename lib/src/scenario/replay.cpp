@@ -109,13 +109,29 @@ struct ReplayEngine::Impl {
   std::size_t pair_tests = 0;    // of the current frame
   bool taken = false;
 
-  void measure(std::size_t i, double t);
+  // One frame (step()): measure → track → query → monitor → record.
+  MeasuredFrame measure(std::size_t i, double t);
+  void track(std::size_t i, const MeasuredFrame& mf, double t);
   void ageCapsules(ActorState& st, double t);
   void updateBackend(ActorState& st);
   void queryCheck(std::size_t k);
   void commandVelocities(std::size_t actor);
+  void monitor(std::size_t k, double t);
+  void record(double t, Clock::time_point frame_start, double cpu_start);
   void keepFrame();
   void summarize();
+  // Runs f; an exception is noted (the frame's monitors stop with internal_error) and the
+  // replay goes on.
+  template <class F>
+  void guarded(F&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      noteError(e.what());
+    } catch (...) {
+      noteError(nullptr);
+    }
+  }
   // The stopwatch (ReplayOptions::timing): off, every time is 0.
   Clock::time_point now() const { return options.timing ? Clock::now() : Clock::time_point{}; }
   double cpuNow() const { return options.timing ? threadCpuSeconds() : 0.0; }
@@ -276,11 +292,11 @@ void ReplayEngine::Impl::summarize() {
   for (std::size_t a = 0; a < frame_inputs.size(); ++a) ++s.inputs[a][static_cast<std::size_t>(frame_inputs[a])];
 }
 
-// One actor's measured frame → boundary checks (the tracker's, and no future dates) → tracker
-// → backend. A frame that brings no accepted data ages the actor's capsules instead.
-void ReplayEngine::Impl::measure(std::size_t i, double t) {
+// One actor's measured frame: its motion at the motion clock, the sensor noise, the base on
+// its root path, then the fault injection (ReplayOptions::inject).
+MeasuredFrame ReplayEngine::Impl::measure(std::size_t i, double t) {
   ActorState& st = actors[i];
-  st.status = Status::InternalError;  // until this function returns normally
+  st.status = Status::InternalError;  // until track() returns normally
   const ActorSpec& spec = scenario->actors[i];
   const Skeleton& sk = *spec.skeleton;
   if (spec.motion)
@@ -300,6 +316,13 @@ void ReplayEngine::Impl::measure(std::size_t i, double t) {
   mf.q = st.q;
   mf.base = spec.root_path.empty() ? spec.base : Eigen::Isometry3d(spec.root_path.pose(t) * spec.base);
   if (options.inject) options.inject(mf);
+  return mf;
+}
+
+// The measured frame → boundary checks (the tracker's, and no future dates) → tracker →
+// backend. A frame that brings no accepted data ages the actor's capsules instead.
+void ReplayEngine::Impl::track(std::size_t i, const MeasuredFrame& mf, double t) {
+  ActorState& st = actors[i];
   Status status = Status::Dropped;
   if (!mf.drop) status = mf.time > t ? Status::BadTimestamp : st.tracker.push(mf.time, mf.q, mf.base);
   if (status != Status::Ok && status != Status::Implausible) {
@@ -424,121 +447,110 @@ void ReplayEngine::Impl::queryCheck(std::size_t k) {
   }
 }
 
+// Monitor k decides on this frame's inputs (safety_monitor.hpp, the rule); its record and
+// events, and the robot's motion clock rate (closed loop: the speed scale).
+void ReplayEngine::Impl::monitor(std::size_t k, double t) {
+  const Check& check = scenario->checks[k];
+  const CheckState& cs = checks[k];
+  const ActorState& robot = actors[check.robot];
+  MonitorInput in;
+  in.time = t;
+  in.fault = error.empty() ? Status::Ok : Status::InternalError;
+  in.message = error;
+  in.robot = actorInput(check.robot);
+  in.humans = cs.humans;
+  in.robot_speed = robot.command_speed;
+  SafetyMonitor& mon = monitors[k];
+  MonitorRecord rec;
+  rec.state = mon.update(in);
+  rec.reason = mon.reason();
+  rec.threshold = mon.threshold();
+  rec.distance = mon.distance();
+  // Without separation, v_r is recorded all the same (toward the closest human, or the
+  // fastest link's), so a fixed threshold can be held against S_p afterwards.
+  const int closest = mon.closestHuman();
+  rec.robot_speed = scenario->monitor.separation ? mon.robotSpeed()
+                    : scenario->monitor.robot_speed == RobotSpeed::Directed && closest >= 0
+                        ? std::max(cs.humans[static_cast<std::size_t>(closest)].robot_speed, 0.0)
+                        : in.robot_speed;
+  rec.speed_scale = mon.speedScale();
+  rec.zone = mon.zone();
+  if (const int b = mon.bindingHuman(); b >= 0) {
+    const auto e = static_cast<std::size_t>(b);
+    rec.binding_distance = cs.humans[e].distance;
+    rec.binding_link = cs.link_a[e];
+    rec.binding_point = cs.point_a[e];
+    rec.binding_normal = cs.normal[e];
+  }
+  if (mon.closestHuman() >= 0) {
+    rec.link_a = cs.link_a[static_cast<std::size_t>(mon.closestHuman())];
+    rec.link_b = cs.link_b[static_cast<std::size_t>(mon.closestHuman())];
+    rec.point_a = cs.point_a[static_cast<std::size_t>(mon.closestHuman())];
+    rec.point_b = cs.point_b[static_cast<std::size_t>(mon.closestHuman())];
+  }
+  // The monitor's own list is drained every frame, so it never grows in a long run.
+  for (const MonitorEvent& e : mon.events()) result.events[k].push_back(e);
+  mon.clearEvents();
+  frame_monitors[k] = rec;
+  actors[check.robot].rate = options.closed_loop && check.pause_when_stopped ? rec.speed_scale : 1.0;
+}
+
+// The frame's records (inputs, radii, traces, times) into the view, the kept frames and the
+// summary; then the motion clocks advance at their rate (a stopped robot holds where it is, a
+// slowed one moves along its path more slowly).
+void ReplayEngine::Impl::record(double t, Clock::time_point frame_start, double cpu_start) {
+  std::size_t link = 0;
+  for (std::size_t i = 0; i < actors.size(); ++i) {
+    ActorState& st = actors[i];
+    frame_inputs[i] = st.status;
+    if (options.record_radii)
+      for (const Capsule& c : st.tracker.capsules()) frame_radii[link++] = c.radius;
+    st.motion_time += scenario->period * st.rate;
+  }
+  for (std::size_t k = 0; k < trace_refs.size(); ++k) {
+    const ActorState& st = actors[trace_refs[k].actor];
+    const std::size_t c = trace_refs[k].coordinate;
+    const bool ok = st.status == Status::Ok || st.status == Status::Implausible;
+    frame_traces[k] = {ok ? st.prev_q[c] : kNaN, st.tracker.warmedUp() ? st.tracker.rates()[c] : kNaN,
+                       ok ? st.fdm[c] : kNaN};
+  }
+  FrameView& v = view;
+  v.index = frame;
+  v.record.time = t;
+  v.record.pair_tests = pair_tests;
+  v.record.query_seconds = seconds(in_backend);
+  v.record.frame_seconds = seconds(now() - frame_start);
+  v.record.frame_cpu_seconds = cpuNow() - cpu_start;
+  v.monitors = frame_monitors;
+  v.inputs = frame_inputs;
+  v.radii = frame_radii;
+  v.traces = frame_traces;
+  if (options.keep_frames) keepFrame();
+  summarize();
+}
+
 void ReplayEngine::step() {
   Impl& m = *impl_;
   if (m.taken || m.frame >= m.frame_count) return;
-  const Scenario& sc = *m.scenario;
-  ReplayResult& r = m.result;
   const auto frame_start = m.now();
   const double cpu_start = m.cpuNow();
   m.in_backend = {};
   m.pair_tests = 0;
   m.error.clear();
-  const double t = static_cast<double>(m.frame) * sc.period;
+  const double t = static_cast<double>(m.frame) * m.scenario->period;
 
-  // An exception anywhere below is caught where it arises: that actor or check is marked, the
+  // An exception in 1 or 2 is caught where it arises: that actor or check is marked, the
   // frame's monitors all STOP with internal_error (rule 1), and the replay goes on.
-  // 1. Every actor's measured frame.
-  for (std::size_t i = 0; i < m.actors.size(); ++i) {
-    try {
-      m.measure(i, t);
-    } catch (const std::exception& e) {
-      m.noteError(e.what());
-    } catch (...) {
-      m.noteError(nullptr);
-    }
-  }
-
+  // 1. Every actor's measured frame, through its tracker into the backend.
+  for (std::size_t i = 0; i < m.actors.size(); ++i) m.guarded([&] { m.track(i, m.measure(i, t), t); });
   // 2. Every monitored robot: distance to each of its humans.
-  for (std::size_t k = 0; k < m.monitors.size(); ++k) {
-    try {
-      m.queryCheck(k);
-    } catch (const std::exception& e) {
-      m.noteError(e.what());
-    } catch (...) {
-      m.noteError(nullptr);
-    }
-  }
-
-  // 3. Every monitor decides (safety_monitor.hpp, the rule).
-  for (std::size_t k = 0; k < m.monitors.size(); ++k) {
-    const Check& check = sc.checks[k];
-    const Impl::CheckState& cs = m.checks[k];
-    const Impl::ActorState& robot = m.actors[check.robot];
-    MonitorInput in;
-    in.time = t;
-    in.fault = m.error.empty() ? Status::Ok : Status::InternalError;
-    in.message = m.error;
-    in.robot = m.actorInput(check.robot);
-    in.humans = cs.humans;
-    in.robot_speed = robot.command_speed;
-    SafetyMonitor& mon = m.monitors[k];
-    MonitorRecord rec;
-    rec.state = mon.update(in);
-    rec.reason = mon.reason();
-    rec.threshold = mon.threshold();
-    rec.distance = mon.distance();
-    // Without separation, v_r is recorded all the same (toward the closest human, or the
-    // fastest link's), so a fixed threshold can be held against S_p afterwards.
-    const int closest = mon.closestHuman();
-    rec.robot_speed = sc.monitor.separation ? mon.robotSpeed()
-                      : sc.monitor.robot_speed == RobotSpeed::Directed && closest >= 0
-                          ? std::max(cs.humans[static_cast<std::size_t>(closest)].robot_speed, 0.0)
-                          : in.robot_speed;
-    rec.speed_scale = mon.speedScale();
-    rec.zone = mon.zone();
-    if (const int b = mon.bindingHuman(); b >= 0) {
-      const auto e = static_cast<std::size_t>(b);
-      rec.binding_distance = cs.humans[e].distance;
-      rec.binding_link = cs.link_a[e];
-      rec.binding_point = cs.point_a[e];
-      rec.binding_normal = cs.normal[e];
-    }
-    if (mon.closestHuman() >= 0) {
-      rec.link_a = cs.link_a[static_cast<std::size_t>(mon.closestHuman())];
-      rec.link_b = cs.link_b[static_cast<std::size_t>(mon.closestHuman())];
-      rec.point_a = cs.point_a[static_cast<std::size_t>(mon.closestHuman())];
-      rec.point_b = cs.point_b[static_cast<std::size_t>(mon.closestHuman())];
-    }
-    // The monitor's own list is drained every frame, so it never grows in a long run.
-    for (const MonitorEvent& e : mon.events()) r.events[k].push_back(e);
-    mon.clearEvents();
-    m.frame_monitors[k] = rec;
-    m.actors[check.robot].rate = m.options.closed_loop && check.pause_when_stopped ? rec.speed_scale : 1.0;
-  }
-
-  // 4. Records, then advance the motion clocks at the speed scale (a stopped robot holds
-  // where it is, a slowed one moves along its path more slowly).
-  std::size_t link = 0;
-  for (std::size_t i = 0; i < m.actors.size(); ++i) {
-    Impl::ActorState& st = m.actors[i];
-    m.frame_inputs[i] = st.status;
-    if (m.options.record_radii)
-      for (const Capsule& c : st.tracker.capsules()) m.frame_radii[link++] = c.radius;
-    st.motion_time += sc.period * st.rate;
-  }
-  for (std::size_t k = 0; k < m.trace_refs.size(); ++k) {
-    const Impl::ActorState& st = m.actors[m.trace_refs[k].actor];
-    const std::size_t c = m.trace_refs[k].coordinate;
-    const bool ok = st.status == Status::Ok || st.status == Status::Implausible;
-    m.frame_traces[k] = {ok ? st.prev_q[c] : kNaN, st.tracker.warmedUp() ? st.tracker.rates()[c] : kNaN,
-                         ok ? st.fdm[c] : kNaN};
-  }
-  FrameView& v = m.view;
-  v.index = m.frame;
-  v.record.time = t;
-  v.record.pair_tests = m.pair_tests;
-  v.record.query_seconds = seconds(m.in_backend);
-  v.record.frame_seconds = seconds(m.now() - frame_start);
-  v.record.frame_cpu_seconds = m.cpuNow() - cpu_start;
-  v.monitors = m.frame_monitors;
-  v.inputs = m.frame_inputs;
-  v.radii = m.frame_radii;
-  v.traces = m.frame_traces;
-  if (m.options.keep_frames) m.keepFrame();
-  m.summarize();
+  for (std::size_t k = 0; k < m.monitors.size(); ++k) m.guarded([&] { m.queryCheck(k); });
+  // 3. Every monitor decides.
+  for (std::size_t k = 0; k < m.monitors.size(); ++k) m.monitor(k, t);
+  // 4. Records, then the motion clocks advance.
+  m.record(t, frame_start, cpu_start);
   ++m.frame;
-  if (m.options.on_frame) m.options.on_frame(r, v);
+  if (m.options.on_frame) m.options.on_frame(m.result, m.view);
   if (m.options.progress) m.options.progress(m.frame, m.frame_count);
 }
 
