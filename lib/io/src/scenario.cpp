@@ -1,5 +1,6 @@
-// Scenario YAML reader. Every value is checked where it is read, so a message can name the
-// file, the line and the key path ("actors.robot1.motion.points[2].q.S9").
+// Scenario YAML reader (an actor's motion and root path: scenario_motion.cpp). Every value is
+// checked where it is read, so a message can name the file, the line and the key path
+// ("actors.robot1.motion.points[2].q.S9").
 #include "hriprox/io/scenario.hpp"
 
 #include <cmath>
@@ -10,47 +11,18 @@
 #include <sstream>
 
 #include "hriprox/error.hpp"
-#include "hriprox/io/bvh.hpp"
-#include "hriprox/io/bvh_mapping.hpp"
 #include "hriprox/io/data_path.hpp"
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/rate_estimator.hpp"
 #include "hriprox/io/motion_limits.hpp"
 #include "hriprox/scenario/limits.hpp"
+#include "scenario_reader.hpp"
 #include "yaml_fields.hpp"
 
 namespace hriprox::io {
-namespace {
-
-using scenario::ActorKind;
-using scenario::ActorSpec;
-using scenario::Scenario;
-using yaml::Fields;
-using yaml::lineOf;
+namespace scenario_reader {
 
 constexpr double kDegree = std::numbers::pi / 180.0;
-
-struct Context {
-  std::string source;
-  std::string base_dir;
-  double angle = 1.0;  // file angle unit in radians
-
-  std::string resolve(const std::string& path) const {
-    const std::filesystem::path p(path);
-    if (p.is_absolute() || base_dir.empty()) return path;
-    return (std::filesystem::path(base_dir) / p).lexically_normal().string();
-  }
-  // The file named under `key`: "data:<relative>" through the data search path
-  // (io/data_path.hpp; a missing file is an error naming it and where it comes from), any
-  // other relative path against the scenario's folder.
-  std::string resolve(const Fields& f, std::string_view key) const {
-    const std::string path = f.string(key);
-    if (!isDataReference(path)) return resolve(path);
-    const std::string relative = path.substr(kDataScheme.size());
-    if (auto found = findDataFile(relative)) return *found;
-    f.fail(f.keyPath(key), f.lineOfKey(key), missingDataMessage(relative));
-  }
-};
 
 Fields fieldsOf(const Context& cx, const YAML::Node& node, const std::string& path) {
   return Fields(node, cx.source, path, lineOf(node));
@@ -74,40 +46,6 @@ double nonNegative(const Fields& f, std::string_view key, double fallback) {
   const double v = f.number(key, fallback);
   if (!(v >= 0.0)) f.fail(f.keyPath(key), f.lineOfKey(key), "a value >= 0");
   return v;
-}
-
-// Whole numbers from lo to hi, range-checked before any conversion to an integer type.
-constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53: doubles hold every integer up to it
-constexpr double kMaxWindow = 1024;  // samples; the best-fit estimator costs O(window^2) per frame
-
-double wholeNumber(const Fields& f, std::string_view key, double fallback, double lo, double hi) {
-  const double v = f.number(key, fallback);
-  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
-    std::ostringstream range;
-    range.precision(17);
-    range << "a whole number from " << lo << " to " << hi;
-    f.fail(f.keyPath(key), f.lineOfKey(key), range.str());
-  }
-  return v;
-}
-
-double finiteNonNegative(const Fields& f, std::string_view key, double fallback) {
-  const double v = f.number(key, fallback);
-  if (!(std::isfinite(v) && v >= 0.0)) f.fail(f.keyPath(key), f.lineOfKey(key), "a finite value >= 0");
-  return v;
-}
-
-Eigen::Isometry3d readPose(const Context& cx, const YAML::Node& node, const std::string& path) {
-  Fields f = fieldsOf(cx, node, path);
-  f.allowOnly({"position", "rpy"});
-  const Eigen::Vector3d p = f.vector3("position", Eigen::Vector3d::Zero());
-  const Eigen::Vector3d rpy = f.vector3("rpy", Eigen::Vector3d::Zero()) * cx.angle;
-  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  pose.translate(p);
-  pose.rotate(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
-              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
-              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
-  return pose;
 }
 
 // Index of coordinate `name` of the skeleton or an InputError listing what exists.
@@ -172,136 +110,47 @@ std::vector<double> readLimits(const Context& cx, const Fields& parent, std::str
   return out;
 }
 
-std::shared_ptr<const scenario::MotionSource> readWaypoints(const Context& cx, const Fields& m, const Skeleton& sk) {
-  const std::size_t n = sk.coordinateCount();
-  std::vector<double> start(n, 0.0);
-  if (m.has("start")) readCoordinateMap(cx, m, "start", sk, start);
-  const double start_dwell = nonNegative(m, "start_dwell", 0.0);
-  std::vector<scenario::Waypoint> points;
-  std::vector<double> previous = start;
-  if (m.has("points")) {
-    const YAML::Node list = m.raw("points");
-    const std::string path = m.keyPath("points");
-    if (!list.IsSequence()) m.fail(path, lineOf(list), "a list of waypoints");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Fields w = fieldsOf(cx, list[i], path + "[" + std::to_string(i) + "]");
-      w.allowOnly({"q", "duration", "dwell", "label"});
-      scenario::Waypoint wp;
-      wp.q = previous;  // unspecified coordinates stay where they are
-      if (w.has("q")) readCoordinateMap(cx, w, "q", sk, wp.q);
-      wp.duration = nonNegative(w, "duration", 0.0);
-      wp.dwell = nonNegative(w, "dwell", 0.0);
-      previous = wp.q;
-      points.push_back(std::move(wp));
-    }
+}  // namespace scenario_reader
+
+namespace {
+
+using namespace scenario_reader;
+using scenario::ActorKind;
+using scenario::ActorSpec;
+using scenario::Scenario;
+
+// Whole numbers from lo to hi, range-checked before any conversion to an integer type.
+constexpr double kMaxExactInteger = 9007199254740992.0;  // 2^53: doubles hold every integer up to it
+constexpr double kMaxWindow = 1024;  // samples; the best-fit estimator costs O(window^2) per frame
+
+double wholeNumber(const Fields& f, std::string_view key, double fallback, double lo, double hi) {
+  const double v = f.number(key, fallback);
+  if (!(v >= lo && v <= hi) || v != std::floor(v)) {
+    std::ostringstream range;
+    range.precision(17);
+    range << "a whole number from " << lo << " to " << hi;
+    f.fail(f.keyPath(key), f.lineOfKey(key), range.str());
   }
-  std::vector<double> speed = readLimits(cx, m, "max_speed", sk);
-  std::vector<double> accel = readLimits(cx, m, "max_acceleration", sk);
-  try {
-    return std::make_shared<scenario::WaypointTrajectory>(start, start_dwell, std::move(points), std::move(speed),
-                                                          std::move(accel));
-  } catch (const InputError& e) {
-    throw InputError(cx.source, m.line(), m.keyPath(e.field()), e.expected());
-  }
+  return v;
 }
 
-scenario::Clip::Mode clipMode(const Fields& f) {
-  const std::string mode = f.string("mode", "pingpong");
-  if (mode == "once") return scenario::Clip::Mode::Once;
-  if (mode == "loop") return scenario::Clip::Mode::Loop;
-  if (mode == "pingpong" || mode == "ping-pong") return scenario::Clip::Mode::PingPong;
-  f.fail(f.keyPath("mode"), f.lineOfKey("mode"), "once, loop or pingpong, got '" + mode + "'");
+double finiteNonNegative(const Fields& f, std::string_view key, double fallback) {
+  const double v = f.number(key, fallback);
+  if (!(std::isfinite(v) && v >= 0.0)) f.fail(f.keyPath(key), f.lineOfKey(key), "a finite value >= 0");
+  return v;
 }
 
-// A BVH capture, mapped onto the model through a mapping file; returns the motion and
-// replaces the actor's skeleton by the mapped one (segment lengths as chosen).
-std::shared_ptr<const scenario::MotionSource> readBvhMotion(const Context& cx, const Fields& m,
-                                                            std::shared_ptr<const Skeleton>& skeleton) {
-  const std::string bvh_path = cx.resolve(m, "bvh");
-  const double scale = positive(m, "scale", 0.01);
-  BvhMotion bvh = readBvh(bvh_path, scale);
-  std::vector<double> frames;
-  std::size_t frame_count = bvh.frame_count;
-  double frame_time = bvh.frame_time;
-  if (m.has("mapping")) {
-    const BvhMapping mapping = readBvhMapping(cx.resolve(m, "mapping"));
-    MappingOptions mo;
-    const std::string lengths = m.string("lengths", "bvh");
-    if (lengths == "bvh") {
-      mo.lengths = SegmentLengths::Bvh;
-    } else if (lengths == "model") {
-      mo.lengths = SegmentLengths::Model;
-    } else {
-      m.fail(m.keyPath("lengths"), m.lineOfKey("lengths"), "'bvh' or 'model', got '" + lengths + "'");
-    }
-    MappedMotion mapped = mapBvhToModel(bvh, *skeleton, mapping, mo);
-    frames = std::move(mapped.frames);
-    frame_count = mapped.frame_count;
-    frame_time = mapped.frame_time;
-    skeleton = std::make_shared<const Skeleton>(std::move(mapped.skeleton));
-  } else {
-    if (bvh.skeleton.coordinateCount() != skeleton->coordinateCount())
-      m.fail(m.keyPath("bvh"), m.lineOfKey("bvh"),
-             "a capture of the model's own skeleton (or a 'mapping' onto the model)");
-    frames = std::move(bvh.frames);
-  }
-  const Skeleton& sk = *skeleton;
-  const std::size_t n = sk.coordinateCount();
-  // Coordinates pinned to a value in every frame (e.g. the hips' horizontal position, so the
-  // scripted path alone moves the body).
-  if (m.has("fixed")) {
-    std::vector<double> nan(n, std::numeric_limits<double>::quiet_NaN());
-    readCoordinateMap(cx, m, "fixed", sk, nan);
-    for (std::size_t f = 0; f < frame_count; ++f)
-      for (std::size_t c = 0; c < n; ++c)
-        if (!std::isnan(nan[c])) frames[f * n + c] = nan[c];
-  }
-  std::vector<scenario::Clip> clips;
-  if (m.has("clips")) {
-    const YAML::Node list = m.raw("clips");
-    const std::string path = m.keyPath("clips");
-    if (!list.IsSequence() || list.size() == 0) m.fail(path, lineOf(list), "a non-empty list of clips");
-    for (std::size_t i = 0; i < list.size(); ++i) {
-      Fields c = fieldsOf(cx, list[i], path + "[" + std::to_string(i) + "]");
-      c.allowOnly({"from", "to", "length", "mode", "blend", "label"});
-      scenario::Clip clip;
-      clip.from = nonNegative(c, "from", 0.0);
-      clip.to = c.number("to");
-      clip.length = nonNegative(c, "length", 0.0);
-      clip.mode = clipMode(c);
-      clip.blend = nonNegative(c, "blend", 0.5);
-      const double recording = static_cast<double>(frame_count - 1) * frame_time;
-      if (!(clip.to > clip.from) || clip.to > recording + 1e-9)
-        c.fail(c.keyPath("to"), c.lineOfKey("to"),
-               "from < to <= " + std::to_string(recording) + " s (the length of " + bvh_path + ")");
-      clips.push_back(clip);
-    }
-  }
-  try {
-    return std::make_shared<scenario::ClipPlayer>(std::move(frames), n, frame_time, std::move(clips));
-  } catch (const InputError& e) {
-    throw InputError(cx.source, m.line(), m.keyPath(e.field()), e.expected());
-  }
-}
-
-scenario::RootPath readPath(const Context& cx, const Fields& a) {
-  const YAML::Node list = a.raw("path");
-  const std::string path = a.keyPath("path");
-  if (!list.IsSequence() || list.size() == 0) a.fail(path, lineOf(list), "a non-empty list of {time, position, yaw}");
-  std::vector<scenario::RootWaypoint> points;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Fields w = fieldsOf(cx, list[i], path + "[" + std::to_string(i) + "]");
-    w.allowOnly({"time", "position", "yaw", "label"});
-    scenario::RootWaypoint p;
-    p.time = w.number("time");
-    p.position = w.vector3("position");
-    p.yaw = w.number("yaw", 0.0) * cx.angle;
-    if (!points.empty() && !(p.time > points.back().time))
-      w.fail(w.keyPath("time"), w.lineOfKey("time"),
-             "a time after the previous waypoint's (" + std::to_string(points.back().time) + " s)");
-    points.push_back(p);
-  }
-  return scenario::RootPath(std::move(points));
+Eigen::Isometry3d readPose(const Context& cx, const YAML::Node& node, const std::string& path) {
+  Fields f = fieldsOf(cx, node, path);
+  f.allowOnly({"position", "rpy"});
+  const Eigen::Vector3d p = f.vector3("position", Eigen::Vector3d::Zero());
+  const Eigen::Vector3d rpy = f.vector3("rpy", Eigen::Vector3d::Zero()) * cx.angle;
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.translate(p);
+  pose.rotate(Eigen::AngleAxisd(rpy.z(), Eigen::Vector3d::UnitZ()) *
+              Eigen::AngleAxisd(rpy.y(), Eigen::Vector3d::UnitY()) *
+              Eigen::AngleAxisd(rpy.x(), Eigen::Vector3d::UnitX()));
+  return pose;
 }
 
 void readTracker(const Context& cx, const Fields& a, const Skeleton& skeleton, TrackerOptions& t) {
@@ -372,24 +221,7 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
   }
   if (a.has("base")) spec.base = readPose(cx, a.raw("base"), a.keyPath("base"));
   if (a.has("path")) spec.root_path = readPath(cx, a);
-  if (a.has("motion")) {
-    Fields m = fieldsOf(cx, a.raw("motion"), a.keyPath("motion"));
-    const int kinds = int(m.has("waypoints")) + int(m.has("csv")) + int(m.has("bvh"));
-    if (kinds != 1) m.fail(a.keyPath("motion"), m.line(), "exactly one of 'waypoints', 'csv' or 'bvh'");
-    if (m.has("waypoints")) {
-      m.allowOnly({"waypoints"});
-      Fields w = fieldsOf(cx, m.raw("waypoints"), m.keyPath("waypoints"));
-      w.allowOnly({"start", "start_dwell", "points", "max_speed", "max_acceleration"});
-      spec.motion = readWaypoints(cx, w, *skeleton);
-    } else if (m.has("csv")) {
-      m.allowOnly({"csv", "angle_unit"});
-      const double unit = angleUnit(m, "angle_unit", 1.0);
-      spec.motion = readJointCsv(cx.resolve(m, "csv"), *skeleton, unit);
-    } else {
-      m.allowOnly({"bvh", "mapping", "lengths", "scale", "clips", "fixed"});
-      spec.motion = readBvhMotion(cx, m, skeleton);
-    }
-  }
+  if (a.has("motion")) spec.motion = readMotion(cx, a, skeleton);
   if (a.has("limits")) {
     // Tighter joint limits than the model's (a cell's safety configuration).
     Fields l = fieldsOf(cx, a.raw("limits"), a.keyPath("limits"));
