@@ -125,7 +125,7 @@ MotionCheck ProximityService::checkMotion(RobotId id, std::span<const double> fr
     };
     for (const Human& h : humans_) against(h.actor);
     for (std::size_t j = 0; j < robots_.size() && free; ++j)
-      if (j != id && robots_[j].alive) against(robots_[j].actor);
+      if (j != id.index() && robots_[j].alive) against(robots_[j].actor);
     if (free && has_obstacle_actor_) against(obstacle_actor_);
     for (std::size_t p = 0; p < r.self_pairs.size() && free; ++p) {
       const auto [i, j] = r.self_pairs[p];

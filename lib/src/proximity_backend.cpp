@@ -59,7 +59,7 @@ void ProximityBackend::removeActor(ActorId id) {
 
 bool ProximityBackend::hasActor(ActorId id) const { return id < actors_.size() && actors_[id].alive; }
 
-void ProximityBackend::setLinkEnabled(ActorId id, std::uint32_t link, bool enabled) {
+void ProximityBackend::setLinkEnabled(ActorId id, LinkIndex link, bool enabled) {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
@@ -67,7 +67,7 @@ void ProximityBackend::setLinkEnabled(ActorId id, std::uint32_t link, bool enabl
   onLinkEnabledChanged(id, link);
 }
 
-bool ProximityBackend::isLinkEnabled(ActorId id, std::uint32_t link) const {
+bool ProximityBackend::isLinkEnabled(ActorId id, LinkIndex link) const {
   const Actor& a = actor(id);
   return link < a.enabled.size() && a.enabled[link] != 0;
 }
@@ -80,7 +80,7 @@ ActorId ProximityBackend::actorId(std::string_view name) const {
 
 std::string_view ProximityBackend::actorName(ActorId id) const { return actor(id).name; }
 
-std::string_view ProximityBackend::linkName(ActorId id, std::uint32_t link) const {
+std::string_view ProximityBackend::linkName(ActorId id, LinkIndex link) const {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
@@ -89,7 +89,7 @@ std::string_view ProximityBackend::linkName(ActorId id, std::uint32_t link) cons
 
 std::size_t ProximityBackend::linkCount(ActorId id) const { return actor(id).link_names.size(); }
 
-double ProximityBackend::linkSlack(ActorId id, std::uint32_t link) const {
+double ProximityBackend::linkSlack(ActorId id, LinkIndex link) const {
   linkName(id, link);  // validates
   return 0.0;
 }
@@ -141,7 +141,7 @@ void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules
   onActorUpdated(id);
 }
 
-void ProximityBackend::setLinkMesh(ActorId id, std::uint32_t link,
+void ProximityBackend::setLinkMesh(ActorId id, LinkIndex link,
                                    std::shared_ptr<const volumes::TriangleMesh> mesh) {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
@@ -156,7 +156,7 @@ void ProximityBackend::setLinkMesh(ActorId id, std::uint32_t link,
 }
 
 const std::shared_ptr<const volumes::TriangleMesh>& ProximityBackend::linkMesh(ActorId id,
-                                                                               std::uint32_t link) const {
+                                                                               LinkIndex link) const {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));

@@ -92,9 +92,9 @@ bool ProximityService::hasObject(std::string_view name) const {
 }
 
 ProximityService::Robot& ProximityService::robot(RobotId id) {
-  if (id >= robots_.size() || !robots_[id].alive)
-    throw InputError("", 0, "robot", "no robot with id " + std::to_string(id) + " in the scene");
-  return robots_[id];
+  if (id.index() >= robots_.size() || !robots_[id.index()].alive)
+    throw InputError("", 0, "robot", "no robot with id " + std::to_string(id.value) + " in the scene");
+  return robots_[id.index()];
 }
 
 const ProximityService::Robot& ProximityService::robot(RobotId id) const {
@@ -103,7 +103,7 @@ const ProximityService::Robot& ProximityService::robot(RobotId id) const {
 
 RobotId ProximityService::robotId(std::string_view name) const {
   for (std::size_t i = 0; i < robots_.size(); ++i)
-    if (robots_[i].alive && robots_[i].name == name) return static_cast<RobotId>(i);
+    if (robots_[i].alive && robots_[i].name == name) return RobotId(static_cast<std::uint32_t>(i));
   throw InputError("", 0, "robot", "no robot named '" + std::string(name) + "' in the scene");
 }
 
@@ -152,8 +152,8 @@ RobotId ProximityService::addRobot(std::string name, std::shared_ptr<const Skele
                          "no link named '" + (i < 0 ? first : second) + "'");
       allowed[i * n + j] = allowed[j * n + i] = 1;
     }
-    for (std::uint32_t i = 0; i < n; ++i)
-      for (std::uint32_t j = i + 1; j < n; ++j)
+    for (LinkIndex i = 0; i < n; ++i)
+      for (LinkIndex j = i + 1; j < n; ++j)
         if (!allowed[i * n + j] && !r.ignored[i] && !r.ignored[j] &&
             !adjacent(s, s.bones()[i], s.bones()[j]))
           r.self_pairs.emplace_back(i, j);
@@ -181,7 +181,7 @@ RobotId ProximityService::addRobot(std::string name, std::shared_ptr<const Skele
   r.actor = backend_->addActor(name, links);
   try {
     backend_->updateActor(r.actor, r.capsules, r.surface_radii);
-    for (std::uint32_t k = 0; k < n; ++k)
+    for (LinkIndex k = 0; k < n; ++k)
       if (r.ignored[k]) backend_->setLinkEnabled(r.actor, k, false);
   } catch (...) {
     backend_->removeActor(r.actor);
@@ -189,7 +189,7 @@ RobotId ProximityService::addRobot(std::string name, std::shared_ptr<const Skele
   }
   robots_.push_back(std::move(r));
   newLayout();
-  return static_cast<RobotId>(robots_.size() - 1);
+  return RobotId(static_cast<std::uint32_t>(robots_.size() - 1));
 }
 
 void ProximityService::checkConfiguration(const Robot& r, std::span<const double> q) const {
@@ -343,7 +343,7 @@ void ProximityService::removeObject(std::string_view name) {
 void ProximityService::syncOtherRobots(RobotId id) {
   for (std::size_t j = 0; j < robots_.size(); ++j) {
     Robot& o = robots_[j];
-    if (j == id || !o.alive || o.backend_current) continue;
+    if (j == id.index() || !o.alive || o.backend_current) continue;
     backend_->updateActor(o.actor, o.capsules, o.surface_radii);
     o.backend_current = true;
   }
@@ -400,7 +400,7 @@ void ProximityService::query(RobotId id, std::span<const double> q, double bound
   for (const Human& h : humans_)
     if (against(h.actor, ObjectKind::Human)) return;
   for (std::size_t j = 0; j < robots_.size(); ++j)
-    if (j != id && robots_[j].alive && against(robots_[j].actor, ObjectKind::Robot)) return;
+    if (j != id.index() && robots_[j].alive && against(robots_[j].actor, ObjectKind::Robot)) return;
   if (has_obstacle_actor_ && against(obstacle_actor_, ObjectKind::Obstacle)) return;
 
   const auto& bones = r.skeleton->bones();

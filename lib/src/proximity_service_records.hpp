@@ -42,7 +42,7 @@ struct ProximityService::Robot {
   std::vector<Capsule> capsules;       // at q, padded
   std::vector<double> surface_radii;   // per bone, without padding
   std::vector<unsigned char> ignored;  // per bone
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> self_pairs;
+  std::vector<std::pair<LinkIndex, LinkIndex>> self_pairs;
   // Scratch of the queries, kept so that a warmed-up query does not allocate.
   std::vector<Eigen::Isometry3d> poses;
   std::vector<Capsule> query_capsules;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <random>
 #include <thread>
+#include <type_traits>
 
 #include "hriprox/actor_tracker.hpp"
 #include "hriprox/backends.hpp"
@@ -23,6 +24,14 @@ using hriprox::testing::makeHuman18;
 using hriprox::testing::randomConfigurations;
 
 namespace {
+
+// The id addRobot() gives the first robot of a service.
+constexpr RobotId kFirstRobot{0};
+
+// A robot id is no number: neither a backend's ActorId nor a link index converts to it, nor it
+// to them, so passing one for the other does not compile.
+static_assert(!std::is_convertible_v<ActorId, RobotId> && !std::is_convertible_v<LinkIndex, RobotId>);
+static_assert(!std::is_convertible_v<RobotId, ActorId> && !std::is_convertible_v<RobotId, std::size_t>);
 
 const Eigen::Isometry3d kHumanBase(Eigen::Translation3d(0.75, 0.1, 0.95));
 
@@ -151,7 +160,7 @@ TEST(ProximityService, ExactBackendsAgreeWithTheKernelLoop) {
       double best = std::numeric_limits<double>::infinity();
       for (const Capsule& a : caps)
         for (const Capsule& b : scene.tracker.capsules()) best = std::min(best, signedDistance(a, b).distance);
-      EXPECT_NEAR(service.clearance(0, q).distance, best, 1e-9);
+      EXPECT_NEAR(service.clearance(kFirstRobot, q).distance, best, 1e-9);
     }
   }
 }
@@ -166,12 +175,12 @@ TEST(ProximityService, BatchEqualsSingle) {
   const std::vector<double> qs = randomConfigurations(*scene.arm, n, rng);
   std::vector<ClearanceResult> batch(n);
   std::vector<double> distances(n);
-  service.clearance(0, qs, batch);
-  service.clearance(0, qs, distances);
+  service.clearance(kFirstRobot, qs, batch);
+  service.clearance(kFirstRobot, qs, distances);
   const std::size_t dof = scene.arm->coordinateCount();
   int kinds[3] = {0, 0, 0}, self = 0;
   for (std::size_t k = 0; k < n; ++k) {
-    const ClearanceResult single = service.clearance(0, std::span(qs).subspan(k * dof, dof));
+    const ClearanceResult single = service.clearance(kFirstRobot, std::span(qs).subspan(k * dof, dof));
     EXPECT_EQ(batch[k].distance, single.distance);
     EXPECT_EQ(distances[k], single.distance);
     EXPECT_EQ(batch[k].kind, single.kind);
@@ -188,7 +197,7 @@ TEST(ProximityService, BatchEqualsSingle) {
   EXPECT_GT(kinds[static_cast<int>(ObjectKind::Obstacle)], 0);
   EXPECT_GT(self, 0);
   std::vector<ClearanceResult> wrong(n + 1);
-  EXPECT_THROW(service.clearance(0, qs, wrong), InputError);
+  EXPECT_THROW(service.clearance(kFirstRobot, qs, wrong), InputError);
 }
 
 TEST(ProximityService, IsFreeAndMaxDistanceAgreeWithClearance) {
@@ -201,15 +210,15 @@ TEST(ProximityService, IsFreeAndMaxDistanceAgreeWithClearance) {
   int free = 0, blocked = 0;
   for (std::size_t k = 0; k < 300; ++k) {
     const std::span<const double> q(qs.data() + k * dof, dof);
-    const ClearanceResult full = service.clearance(0, q);
+    const ClearanceResult full = service.clearance(kFirstRobot, q);
     const double d = full.distance;
     ASSERT_TRUE(full.self_found);
     for (double margin : {-0.05, 0.0, 0.1, 0.3}) {
-      const bool f = service.isFree(0, q, margin);
+      const bool f = service.isFree(kFirstRobot, q, margin);
       // The margin keeps the arm from everything else; its own links need only not touch.
       EXPECT_EQ(f, d > margin && full.self_distance > 0.0) << "d = " << d << ", margin = " << margin;
       (f ? free : blocked) += 1;
-      const ClearanceResult bounded = service.clearance(0, q, margin);
+      const ClearanceResult bounded = service.clearance(kFirstRobot, q, margin);
       EXPECT_EQ(bounded.found, d <= margin);
       if (bounded.found) EXPECT_EQ(bounded.distance, d);
       else EXPECT_EQ(bounded.distance, std::numeric_limits<double>::infinity());
@@ -227,31 +236,31 @@ TEST(ProximityService, SelfCollisionSkipsAdjacentAndAllowedPairs) {
   // In the home pose the base overlaps S2 (0.117 m apart, radii 0.10 + 0.08) and E2 overlaps
   // W2 (0.07 m apart, radii 0.06 + 0.04); S1–S3 is 0.04 m apart.
   using Pair = std::pair<std::string, std::string>;
-  const std::vector<Pair> proposed = probe.collidingLinkPairs(0, home);
+  const std::vector<Pair> proposed = probe.collidingLinkPairs(kFirstRobot, home);
   EXPECT_EQ(proposed, (std::vector<Pair>{{"base", "S2"}, {"E2", "W2"}}));
-  EXPECT_EQ(probe.collidingLinkPairs(0, home, 0.05).size(), 3u);
+  EXPECT_EQ(probe.collidingLinkPairs(kFirstRobot, home, 0.05).size(), 3u);
 
   RobotOptions options;
   options.self_collision = true;
   options.allowed_pairs = proposed;
   ProximityService service(makeBackend("analytic"));
   service.addRobot("arm", scene.arm, options);
-  const ClearanceResult at_home = service.clearance(0, home);
+  const ClearanceResult at_home = service.clearance(kFirstRobot, home);
   EXPECT_FALSE(at_home.found);  // nothing else in the scene
   ASSERT_TRUE(at_home.self_found);
   EXPECT_EQ(at_home.self_closest.name_a, "S1");
   EXPECT_EQ(at_home.self_closest.name_b, "S3");
   EXPECT_NEAR(at_home.self_distance, 0.2 - 0.09 - 0.07, 1e-12);
-  EXPECT_TRUE(service.isFree(0, home, 0.5));  // the margin is for other objects
+  EXPECT_TRUE(service.isFree(kFirstRobot, home, 0.5));  // the margin is for other objects
   RobotOptions strict = options;
   strict.self_margin = 0.05;
   ProximityService strict_service(makeBackend("analytic"));
   strict_service.addRobot("arm", scene.arm, strict);
-  EXPECT_FALSE(strict_service.isFree(0, home, 0.5));
+  EXPECT_FALSE(strict_service.isFree(kFirstRobot, home, 0.5));
 
   // Elbow folded back: the wrist comes down onto the upper arm.
   const std::vector<double> folded{0, 0.3, 0, 2.7, 0, 1.2, 0};
-  const ClearanceResult c = service.clearance(0, folded);
+  const ClearanceResult c = service.clearance(kFirstRobot, folded);
   EXPECT_FALSE(c.found);
   ASSERT_TRUE(c.self_found);
   EXPECT_LT(c.self_distance, 0.0);
@@ -265,14 +274,14 @@ TEST(ProximityService, SelfCollisionSkipsAdjacentAndAllowedPairs) {
     for (int j = i + 2; j < 8; ++j)
       if (!(i == 0 && j == 2) && !(i == 5 && j == 7)) best = std::min(best, signedDistance(caps[i], caps[j]).distance);
   EXPECT_EQ(c.self_distance, best);
-  EXPECT_FALSE(service.isFree(0, folded, 0.0));
+  EXPECT_FALSE(service.isFree(kFirstRobot, folded, 0.0));
   EXPECT_NEAR((c.self_closest.point_b - c.self_closest.point_a).dot(c.self_closest.normal),
               c.self_distance, 1e-12);
 
   ProximityService off(makeBackend("analytic"));
   off.addRobot("arm", scene.arm);
-  EXPECT_FALSE(off.clearance(0, folded).self_found);
-  EXPECT_TRUE(off.isFree(0, folded, 0.0));
+  EXPECT_FALSE(off.clearance(kFirstRobot, folded).self_found);
+  EXPECT_TRUE(off.isFree(kFirstRobot, folded, 0.0));
   RobotOptions bad;
   bad.self_collision = true;
   bad.allowed_pairs = {{"base", "elbow"}};
@@ -288,7 +297,7 @@ TEST(ProximityService, ObstaclesAndPadding) {
   service.addObstacle("ball", Sphere{{0.5, 0.0, 1.1}, 0.1});
   service.addObstacle("post", Capsule{{-0.6, 0.0, 0.0}, {-0.6, 0.0, 2.0}, 0.05});
   const std::vector<double> home(7, 0.0);
-  ClearanceResult c = service.clearance(0, home);
+  ClearanceResult c = service.clearance(kFirstRobot, home);
   ASSERT_TRUE(c.found);
   EXPECT_EQ(c.kind, ObjectKind::Obstacle);
   EXPECT_EQ(c.other, "ball");
@@ -296,11 +305,11 @@ TEST(ProximityService, ObstaclesAndPadding) {
   EXPECT_NEAR(c.distance, 0.5 - 0.1 - 0.06 - 0.02, 1e-12);
   EXPECT_NEAR(c.closest.surface_distance, 0.5 - 0.1 - 0.06, 1e-12);
   service.setObstacle("ball", toCapsule(Sphere{{0.9, 0.0, 1.1}, 0.1}));
-  c = service.clearance(0, home);
+  c = service.clearance(kFirstRobot, home);
   EXPECT_EQ(c.other, "post");
   EXPECT_NEAR(c.distance, 0.6 - 0.05 - 0.10 - 0.02, 1e-12);  // the base (r 0.10)
   service.removeObject("post");
-  EXPECT_EQ(service.clearance(0, home).other, "ball");
+  EXPECT_EQ(service.clearance(kFirstRobot, home).other, "ball");
   EXPECT_FALSE(service.hasObject("post"));
 
   // A link bolted to the post's place can be left out of every query.
@@ -309,7 +318,7 @@ TEST(ProximityService, ObstaclesAndPadding) {
   ProximityService table(makeBackend("analytic"));
   table.addRobot("arm", arm, ignore);
   table.addObstacle("floor", Capsule{{-1, 0, 0.0}, {1, 0, 0.0}, 0.05});
-  EXPECT_NEAR(table.clearance(0, home).distance, 0.317 - 0.05 - 0.08, 1e-12);  // S2 from z 0.317
+  EXPECT_NEAR(table.clearance(kFirstRobot, home).distance, 0.317 - 0.05 - 0.08, 1e-12);  // S2 from z 0.317
 }
 
 TEST(ProximityService, OtherRobotsStayAtTheirStateDuringQueries) {
@@ -319,6 +328,9 @@ TEST(ProximityService, OtherRobotsStayAtTheirStateDuringQueries) {
   RobotOptions placed;
   placed.base = Eigen::Translation3d(1.0, 0.0, 0.0);
   const RobotId b = service.addRobot("b", arm, placed);
+  EXPECT_EQ(a, kFirstRobot);
+  EXPECT_EQ(b, RobotId(1));
+  EXPECT_EQ(service.robotId("b"), b);
   const std::vector<double> home(7, 0.0), towards_b{0, 1.2, 0, 0, 0, 0, 0};
   EXPECT_NEAR(service.clearance(b, home).distance, 1.0 - 0.2, 1e-12);  // the two bases
   // Querying a leaned towards b must not leave a there for b's next query.
@@ -341,23 +353,23 @@ TEST(ProximityService, BadInputThrowsAndNamesTheField) {
   service.addHuman("operator", *scene.human);
   const std::vector<double> home(7, 0.0);
   try {
-    service.clearance(0, home);
+    service.clearance(kFirstRobot, home);
     ADD_FAILURE() << "a human without a frame must not be ignored";
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "operator");
   }
   service.setHuman("operator", scene.tracker);
-  EXPECT_THROW(service.clearance(0, std::vector<double>(6, 0.0)), InputError);
+  EXPECT_THROW(service.clearance(kFirstRobot, std::vector<double>(6, 0.0)), InputError);
   std::vector<double> nan = home;
   nan[3] = std::nan("");  // E1's angle
   try {
-    service.clearance(0, nan);
+    service.clearance(kFirstRobot, nan);
     ADD_FAILURE();
   } catch (const InputError& e) {
     EXPECT_EQ(e.field(), "arm/E1");
   }
-  EXPECT_THROW(service.clearance(0, home, std::nan("")), InputError);
-  EXPECT_THROW(service.clearance(7, home), InputError);
+  EXPECT_THROW(service.clearance(kFirstRobot, home, std::nan("")), InputError);
+  EXPECT_THROW(service.clearance(RobotId(7), home), InputError);
   EXPECT_THROW(service.addRobot("operator", scene.arm), InputError);
   EXPECT_THROW(service.addHuman("obstacles", *scene.human), InputError);
   EXPECT_THROW(service.addObstacle("bad", Sphere{{0, 0, 0}, -1.0}), InputError);
@@ -367,8 +379,8 @@ TEST(ProximityService, BadInputThrowsAndNamesTheField) {
   RobotOptions padding;
   padding.padding = -0.1;
   EXPECT_THROW(service.addRobot("arm2", scene.arm, padding), InputError);
-  EXPECT_TRUE(service.withinLimits(0, home));
-  EXPECT_FALSE(service.withinLimits(0, std::vector<double>{0, 0, 0, 3.0, 0, 0, 0}));
+  EXPECT_TRUE(service.withinLimits(kFirstRobot, home));
+  EXPECT_FALSE(service.withinLimits(kFirstRobot, std::vector<double>{0, 0, 0, 3.0, 0, 0, 0}));
 }
 
 TEST(ProximityService, CopyStateFromNeedsTheSameLayout) {
@@ -377,13 +389,13 @@ TEST(ProximityService, CopyStateFromNeedsTheSameLayout) {
   ProximityService copy = live.clone();
   EXPECT_TRUE(copy.sameLayout(live));
   const std::vector<double> home(7, 0.0);
-  const double before = copy.clearance(0, home).distance;
+  const double before = copy.clearance(kFirstRobot, home).distance;
   const ActorTracker closer = trackedHuman(scene.human, -0.2);
   live.setHuman("operator", closer);
-  EXPECT_EQ(copy.clearance(0, home).distance, before);  // copies are independent
+  EXPECT_EQ(copy.clearance(kFirstRobot, home).distance, before);  // copies are independent
   copy.copyStateFrom(live);
-  EXPECT_EQ(copy.clearance(0, home).distance, live.clearance(0, home).distance);
-  EXPECT_LT(copy.clearance(0, home).distance, before);
+  EXPECT_EQ(copy.clearance(kFirstRobot, home).distance, live.clearance(kFirstRobot, home).distance);
+  EXPECT_LT(copy.clearance(kFirstRobot, home).distance, before);
   live.addObstacle("box", Sphere{{0, 2, 0}, 0.1});
   EXPECT_FALSE(copy.sameLayout(live));
   EXPECT_THROW(copy.copyStateFrom(live), InputError);
@@ -402,9 +414,9 @@ TEST(ProximityService, ClonesAnswerIdenticallyFromSeveralThreads) {
   std::vector<unsigned char> reference_free(n);
   {
     ProximityService one = prototype.clone();
-    one.clearance(0, qs, reference);
+    one.clearance(kFirstRobot, qs, reference);
     for (std::size_t i = 0; i < n; ++i)
-      reference_free[i] = one.isFree(0, std::span(qs).subspan(i * dof, dof), 0.1) ? 1 : 0;
+      reference_free[i] = one.isFree(kFirstRobot, std::span(qs).subspan(i * dof, dof), 0.1) ? 1 : 0;
   }
   constexpr int kThreads = 4;
   std::vector<std::vector<double>> got(kThreads, std::vector<double>(n));
@@ -416,8 +428,8 @@ TEST(ProximityService, ClonesAnswerIdenticallyFromSeveralThreads) {
       for (std::size_t k = 0; k < n; ++k) {
         const std::size_t i = (k + 97 * t) % n;  // different orders on each thread
         const std::span<const double> q(qs.data() + i * dof, dof);
-        got[t][i] = mine.clearance(0, q).distance;
-        free_flags[t][i] = mine.isFree(0, q, 0.1) ? 1 : 0;
+        got[t][i] = mine.clearance(kFirstRobot, q).distance;
+        free_flags[t][i] = mine.isFree(kFirstRobot, q, 0.1) ? 1 : 0;
       }
     });
   for (std::thread& th : threads) th.join();
@@ -442,7 +454,7 @@ TEST(ProximityService, SharedSceneGivesPlannersConsistentSnapshots) {
   for (int v = 1; v <= kVersions + 1; ++v) {
     ProximityService s = makeService(scene);
     s.setHuman("operator", frames[v - 1]);
-    expected[v] = s.clearance(0, q).distance;
+    expected[v] = s.clearance(kFirstRobot, q).distance;
   }
   std::atomic<bool> done{false};
   std::thread writer([&] {
@@ -460,7 +472,7 @@ TEST(ProximityService, SharedSceneGivesPlannersConsistentSnapshots) {
       while (true) {
         const bool last = done.load();
         const std::uint64_t v = shared.refresh(mine);
-        if (mine.clearance(0, q).distance != expected[v]) ++mismatches;
+        if (mine.clearance(kFirstRobot, q).distance != expected[v]) ++mismatches;
         ++checks;
         if (last) break;
       }

@@ -23,7 +23,7 @@ struct Pa10HumanScene {
   std::shared_ptr<const Skeleton> robot_model;
   std::shared_ptr<const Skeleton> human_model;
   ProximityService service;
-  RobotId robot = 0;
+  RobotId robot{};
   std::vector<double> start;  // rad, PA-10 joints S1 … W2
   std::vector<double> goal;
   double margin = 0.0;  // m, to be kept from the operator at every configuration

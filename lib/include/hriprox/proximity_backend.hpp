@@ -23,10 +23,13 @@
 namespace hriprox {
 
 using ActorId = std::uint32_t;
+// A link of an actor: its index in the actor's link list, as registered (addActor). The one
+// link index type of the interface and of ProximityService.
+using LinkIndex = std::uint32_t;
 
 struct LinkRef {
   ActorId actor = 0;
-  std::uint32_t link = 0;  // index into the actor's link list, as registered
+  LinkIndex link = 0;
 };
 
 enum class QueryType {
@@ -129,7 +132,7 @@ class ProximityBackend {
   // Conservative backends: the most by which the link's representation (for its current
   // capsule) reaches beyond the capsule, metres. 0 for exact backends (the default).
   // Throws InputError for an unknown actor or link.
-  virtual double linkSlack(ActorId actor, std::uint32_t link) const;
+  virtual double linkSlack(ActorId actor, LinkIndex link) const;
   // Primitives that stand for the actor's links in this backend (capsules, spheres, ...):
   // what one all-pairs query between two actors tests is the product of their counts.
   // Default: one per link. Throws InputError for an unknown actor.
@@ -142,11 +145,11 @@ class ProximityBackend {
   void removeActor(ActorId actor);
   bool hasActor(ActorId actor) const;
   // Disabled links take part in no query.
-  void setLinkEnabled(ActorId actor, std::uint32_t link, bool enabled);
-  bool isLinkEnabled(ActorId actor, std::uint32_t link) const;
+  void setLinkEnabled(ActorId actor, LinkIndex link, bool enabled);
+  bool isLinkEnabled(ActorId actor, LinkIndex link) const;
   ActorId actorId(std::string_view name) const;  // throws InputError for an unknown name
   std::string_view actorName(ActorId actor) const;
-  std::string_view linkName(ActorId actor, std::uint32_t link) const;
+  std::string_view linkName(ActorId actor, LinkIndex link) const;
   std::size_t linkCount(ActorId actor) const;
 
   // --- state ---
@@ -169,8 +172,8 @@ class ProximityBackend {
   // minus surface radius) inflates the mesh as it inflates the capsule. Null removes the mesh.
   // Throws InputError for a mesh that fails volumes::validate. Until the next updateActor with
   // poses, a newly meshed link sits at the identity pose.
-  void setLinkMesh(ActorId actor, std::uint32_t link, std::shared_ptr<const volumes::TriangleMesh> mesh);
-  const std::shared_ptr<const volumes::TriangleMesh>& linkMesh(ActorId actor, std::uint32_t link) const;
+  void setLinkMesh(ActorId actor, LinkIndex link, std::shared_ptr<const volumes::TriangleMesh> mesh);
+  const std::shared_ptr<const volumes::TriangleMesh>& linkMesh(ActorId actor, LinkIndex link) const;
   bool hasLinkMeshes(ActorId actor) const;
   std::span<const Eigen::Isometry3d> linkPoses(ActorId actor) const;  // empty without meshes
 

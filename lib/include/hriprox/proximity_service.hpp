@@ -15,7 +15,10 @@
 #pragma once
 
 #include <Eigen/Geometry>
+#include <compare>
+#include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <mutex>
@@ -33,7 +36,17 @@ namespace hriprox {
 
 class ActorTracker;
 
-using RobotId = std::uint32_t;
+// A robot of a ProximityService, as addRobot() returned it. A type of its own rather than a
+// number, so that a backend ActorId, a link index or a count given in its place does not
+// compile; value is the robot's index in the service (robots are never renumbered).
+struct RobotId {
+  std::uint32_t value = 0;
+  constexpr RobotId() = default;
+  constexpr explicit RobotId(std::uint32_t v) : value(v) {}
+  constexpr std::size_t index() const { return value; }
+  friend constexpr bool operator==(RobotId, RobotId) = default;
+  friend constexpr auto operator<=>(RobotId, RobotId) = default;
+};
 
 // What the robot's closest pair touches.
 enum class ObjectKind { Robot, Human, Obstacle };
@@ -259,3 +272,8 @@ class SharedScene {
 };
 
 }  // namespace hriprox
+
+template <>
+struct std::hash<hriprox::RobotId> {
+  std::size_t operator()(hriprox::RobotId id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
+};

@@ -18,6 +18,21 @@
 #include "hriprox/proximity_service.hpp"
 #include "skeleton_holder.hpp"
 
+// A RobotId is a Python int: add_robot and robot_id return it, the queries take it.
+namespace pybind11::detail {
+template <>
+struct type_caster<hriprox::RobotId> {
+  PYBIND11_TYPE_CASTER(hriprox::RobotId, const_name("int"));
+  bool load(handle src, bool convert) {
+    make_caster<std::uint32_t> index;
+    if (!index.load(src, convert)) return false;
+    value = hriprox::RobotId(cast_op<std::uint32_t>(index));
+    return true;
+  }
+  static handle cast(hriprox::RobotId id, return_value_policy, handle) { return PyLong_FromUnsignedLong(id.value); }
+};
+}  // namespace pybind11::detail
+
 namespace hriprox::python {
 namespace {
 
