@@ -5,6 +5,7 @@
 #include "analytic/workcell_scenes.hpp"
 #include "hriprox/analytic/analytic_backend.hpp"
 #include "hriprox/analytic/batch_kernel.hpp"
+#include "hriprox/analytic/capsule_set.hpp"
 #include "hriprox/backends.hpp"
 #include "hriprox/fcl/fcl_backend.hpp"
 #include "hriprox/signed_distance.hpp"

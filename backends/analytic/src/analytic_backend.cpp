@@ -2,6 +2,8 @@
 
 #include <limits>
 
+#include "hriprox/analytic/batch_kernel.hpp"
+#include "hriprox/analytic/capsule_set.hpp"
 #include "hriprox/pair_accumulator.hpp"
 #include "hriprox/signed_distance.hpp"
 
@@ -10,11 +12,24 @@ namespace hriprox {
 using analytic::kLanes;
 using analytic::kNoSlot;
 
+struct AnalyticBackend::ActorState {
+  struct LastPair {
+    std::uint32_t link_a = kNoSlot;
+    std::uint32_t link_b = kNoSlot;
+  };
+  analytic::CapsuleSet set;
+  std::vector<LastPair> last;  // by the other actor's id: last Minimum winner (coherence)
+};
+
 AnalyticBackend::AnalyticBackend(AnalyticMode mode)
     : mode_(mode), kernels_(&analytic::bestKernels()) {}
 
 AnalyticBackend::AnalyticBackend(AnalyticMode mode, analytic::SimdPath path)
     : mode_(mode), kernels_(&analytic::kernels(path)) {}
+
+AnalyticBackend::~AnalyticBackend() = default;
+
+analytic::SimdPath AnalyticBackend::simdPath() const { return kernels_->path; }
 
 std::string_view AnalyticBackend::name() const {
   switch (mode_) {
@@ -101,7 +116,7 @@ void AnalyticBackend::computeDistance(ActorId a, ActorId b, const DistanceReques
       q.bound = bound;
       q.prune = prune;
       q.scratch = values_.data();
-      std::vector<LastPair>& last = state_[a].last;
+      std::vector<ActorState::LastPair>& last = state_[a].last;
       if (prune && b < last.size() && last[b].link_a != kNoSlot) {
         // The links may have been disabled since: their slot is then kNoSlot (no seed).
         q.seed_a = sa.slot(last[b].link_a);

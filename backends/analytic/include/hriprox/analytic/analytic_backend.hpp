@@ -6,11 +6,13 @@
 #include <cstdint>
 #include <vector>
 
-#include "hriprox/analytic/batch_kernel.hpp"
-#include "hriprox/analytic/capsule_set.hpp"
+#include "hriprox/analytic/simd_path.hpp"
 #include "hriprox/proximity_backend.hpp"
 
 namespace hriprox {
+namespace analytic {
+struct Kernels;  // batch_kernel.hpp (internal)
+}  // namespace analytic
 
 enum class AnalyticMode {
   Pruned,      // "analytic": batch kernel, bounds and temporal coherence skip hopeless pairs
@@ -24,6 +26,7 @@ class AnalyticBackend final : public ProximityBackend {
   explicit AnalyticBackend(AnalyticMode mode = AnalyticMode::Pruned);
   // Forces an instruction set (tests compare them); throws if this CPU cannot run it.
   AnalyticBackend(AnalyticMode mode, analytic::SimdPath path);
+  ~AnalyticBackend() override;
 
   std::string_view name() const override;
   std::unique_ptr<ProximityBackend> clone() const override;
@@ -32,7 +35,7 @@ class AnalyticBackend final : public ProximityBackend {
   // to 9e-16).
   Accuracy accuracy() const override { return Accuracy::exact(1e-14); }
   AnalyticMode mode() const { return mode_; }
-  analytic::SimdPath simdPath() const { return kernels_->path; }
+  analytic::SimdPath simdPath() const;
 
  protected:
   void onActorAdded(ActorId id) override;
@@ -43,14 +46,7 @@ class AnalyticBackend final : public ProximityBackend {
                        DistanceResult& result) override;
 
  private:
-  struct LastPair {
-    std::uint32_t link_a = analytic::kNoSlot;
-    std::uint32_t link_b = analytic::kNoSlot;
-  };
-  struct ActorState {
-    analytic::CapsuleSet set;
-    std::vector<LastPair> last;  // by the other actor's id: last Minimum winner (coherence)
-  };
+  struct ActorState;  // the actor's capsule set and coherence (analytic_backend.cpp)
 
   PairDistance exactPair(ActorId a, std::uint32_t i, ActorId b, std::uint32_t j) const;
   void rebuild(ActorId id);

@@ -1,5 +1,6 @@
 // One actor's enabled capsules in the batch kernel's block layout, rebuilt in place every frame
-// (no allocation once sized) together with the bounds the pruning needs.
+// (no allocation once sized) together with the bounds the pruning needs. Internal to the
+// analytic backend (not installed).
 #pragma once
 
 #include <cstdint>

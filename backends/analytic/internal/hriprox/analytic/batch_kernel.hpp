@@ -1,11 +1,15 @@
 // The SIMD batch kernel of the analytic backend: capsule-set vs capsule-set signed distances
 // over blocks of 8 lanes (structure of arrays), with lower-bound pruning, compiled for
 // AVX-512, AVX2 and SSE2 and chosen at run time. Plain arrays only: no Eigen crosses here.
+// Internal to the analytic backend (not installed); its tests, benchmarks and the Python
+// module use it from the build tree.
 #pragma once
 
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+
+#include "hriprox/analytic/simd_path.hpp"
 
 namespace hriprox::analytic {
 
@@ -58,8 +62,6 @@ struct MinimumAnswer {
   std::uint64_t tests = 0;  // real (non-padding) pairs evaluated
 };
 
-enum class SimdPath { Sse2, Avx2, Avx512 };
-
 struct Kernels {
   SimdPath path;
   const char* name;
@@ -85,13 +87,8 @@ struct Kernels {
                CapsuleBlock* blocks, double* summary);
 };
 
-// The fastest path this CPU supports (AVX-512F+DQ+VL, else AVX2+FMA, else SSE2), capped by the
-// environment variable HRIPROX_SIMD (hriprox/simd.hpp).
-SimdPath bestSimdPath();
-bool isSupported(SimdPath path);
 // The kernels of one path; throws std::invalid_argument if this CPU cannot run it.
 const Kernels& kernels(SimdPath path);
 inline const Kernels& bestKernels() { return kernels(bestSimdPath()); }
-const char* simdPathName(SimdPath path);
 
 }  // namespace hriprox::analytic
