@@ -153,3 +153,74 @@ TEST_F(FitCli, Pa10ModelWithItsMeshes) {
 }
 
 }  // namespace
+
+namespace two {
+
+// An ASCII STL of two bars at right angles (0.6 × 0.1 × 0.1 m), the shape one capsule wastes most on.
+void writeLShapedStl(const fs::path& path) {
+  std::ofstream o(path);
+  o << "solid L\n";
+  const auto box = [&](Eigen::Vector3d lo, Eigen::Vector3d hi) {
+    const auto v = [&](int i) { return Eigen::Vector3d(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z()); };
+    const int faces[12][3] = {{0, 2, 1}, {1, 2, 3}, {4, 5, 6}, {5, 7, 6}, {0, 1, 4}, {1, 5, 4},
+                              {2, 6, 3}, {3, 6, 7}, {0, 4, 2}, {2, 4, 6}, {1, 3, 5}, {3, 7, 5}};
+    for (const auto& f : faces) {
+      o << "facet normal 0 0 0\nouter loop\n";
+      for (int k : f) o << "vertex " << v(k).x() << ' ' << v(k).y() << ' ' << v(k).z() << '\n';
+      o << "endloop\nendfacet\n";
+    }
+  };
+  box({0, 0, 0}, {0.6, 0.1, 0.1});
+  box({0, 0, 0}, {0.1, 0.6, 0.1});
+  o << "endsolid L\n";
+}
+
+}  // namespace two
+
+TEST_F(FitCli, TwoCapsulesPerLinkWhereTheyPay) {
+  two::writeLShapedStl(dir_ / "arm.stl");
+  std::ofstream(dir_ / "l.yaml") << "name: l\nnodes:\n  - name: arm\n    joint: {type: fixed}\n    bone:\n      end: [0.6, 0, 0]\n      radius: 0.1\n";
+  const std::string base = "fit '" + (dir_ / "l.yaml").string() + "' --meshes '" + dir_.string() + "'";
+  CommandRun r = run(base + " --capsules-per-link 2 --name l2 --out '" + (dir_ / "l2.yaml").string() + "' --json '" +
+                     (dir_ / "l2.json").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const Skeleton s = io::readModelYaml((dir_ / "l2.yaml").string());
+  EXPECT_EQ(s.name, "l2");
+  ASSERT_EQ(s.bones().size(), 2u);
+  EXPECT_EQ(s.bones()[0].name, "arm");
+  EXPECT_EQ(s.bones()[1].name, "arm_2");
+  EXPECT_NE(slurp(dir_ / "l2.yaml").find("cut in two at"), std::string::npos);
+  const auto j = nlohmann::json::parse(slurp(dir_ / "l2.json"));
+  ASSERT_TRUE(j["links"][0].contains("second_capsule"));
+  ASSERT_TRUE(j["links"][0].contains("cut"));
+  // Every vertex lies in one of the two (the written, rounded capsules).
+  const auto vertices = volumes::uniqueVertices(io::readMesh((dir_ / "arm.stl").string()));
+  const Capsule a{s.bones()[0].start, s.bones()[0].end, s.bones()[0].surface_radius};
+  const Capsule b{s.bones()[1].start, s.bones()[1].end, s.bones()[1].surface_radius};
+  for (const Eigen::Vector3d& v : vertices)
+    EXPECT_TRUE(volumes::farthestFromSegment(std::span(&v, 1), a) <= a.radius ||
+                volumes::farthestFromSegment(std::span(&v, 1), b) <= b.radius)
+        << v.transpose();
+  // The union is much smaller than the one capsule.
+  r = run(base + " --json '" + (dir_ / "l1.json").string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto one = nlohmann::json::parse(slurp(dir_ / "l1.json"));
+  EXPECT_LT(j["links"][0]["capsule_m3"].get<double>(), 0.2 * one["links"][0]["capsule_m3"].get<double>());
+  // Where a cut saves too little, one capsule stays and standard error says so.
+  r = run(base + " --capsules-per-link 2 --min-gain 0.95");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("two capsules save under 95 %"), std::string::npos) << r.err;
+  EXPECT_EQ(r.out.find("arm_2"), std::string::npos);
+  // Bad values and a URDF are refused with the option's name.
+  r = run(base + " --capsules-per-link 3");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--capsules-per-link"), std::string::npos) << r.err;
+  r = run(base + " --capsules-per-link 2 --min-gain 1");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--min-gain"), std::string::npos) << r.err;
+  if (fs::exists(kPanda)) {
+    r = run("fit '" + kPanda + "' --capsules-per-link 2 --package example-robot-data='" + kPandaPackage + "'");
+    EXPECT_EQ(r.status, 2);
+    EXPECT_NE(r.err.find("--capsules-per-link"), std::string::npos) << r.err;
+  }
+}

@@ -2,10 +2,12 @@
 // frame (volumes::fitMinimumCapsule), written as a model file whose bones carry their fit in
 // comments, and optionally as JSON. SOURCE is a URDF (each link's collision geometry) or a
 // model file with --meshes DIR (one mesh per bone, as for the PA-10).
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iostream>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -20,7 +22,9 @@
 #include "hriprox/io/model_yaml.hpp"
 #include "hriprox/io/urdf.hpp"
 #include "hriprox/volume/capsule_fit.hpp"
+#include "hriprox/volume/capsule_union_volume.hpp"
 #include "hriprox/volume/pa10_links.hpp"
+#include "hriprox/volume/two_capsule_fit.hpp"
 
 namespace hriprox::cli {
 namespace {
@@ -35,6 +39,9 @@ struct FitArgs {
   std::string json;
   int directions = volumes::CapsuleFitOptions{}.directions;
   double round = 1e-5;
+  std::string name;  // the model's name (default: the source's)
+  int capsules_per_link = 1;
+  double min_gain = 0.1;  // a second capsule only where it saves this fraction of the volume
 };
 
 // One link's fit, whatever the source.
@@ -46,6 +53,11 @@ struct Fitted {
   std::optional<double> geometry_m3;
   double hull_m3 = 0;
   Capsule capsule;
+  // --capsules-per-link 2, where the link was cut: the second capsule (bone NAME_2), the cut
+  // {normal·x = offset} and the union's volume (m³).
+  std::optional<Capsule> second;
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  double offset = 0.0, union_m3 = 0.0;
 };
 
 // Segment ends rounded to `step` (m), then the radius recomputed from the balls and rounded up:
@@ -122,6 +134,44 @@ std::string meshOfBone(const std::string& dir, const std::string& bone) {
   return {};
 }
 
+// --capsules-per-link 2: the link's mesh cut in two (volumes::fitTwoCapsules), each capsule
+// rounded against its own side; kept only where the union saves `min_gain` of the one capsule.
+// A link with parts that move on it (the fingers) keeps one capsule: the hull of their two
+// ends of travel, which a cut mesh does not describe.
+// Returns the second bone, after updating `f` and `bone` to the first capsule.
+std::optional<Bone> splitLink(const FitArgs& args, const volumes::TriangleMesh& mesh, Fitted& f, Bone& bone) {
+  if (f.geometry.size() > 1) {
+    std::cerr << "hriprox fit: bone '" << f.link << "': parts move on it: one capsule\n";
+    return std::nullopt;
+  }
+  volumes::TwoCapsuleFitOptions o;
+  o.fit.directions = args.directions;
+  const volumes::TwoCapsuleFit two = volumes::fitTwoCapsules(mesh, f.capsule.b - f.capsule.a, o);
+  const volumes::MeshCut sides = volumes::cutMesh(mesh, two.normal, two.offset);
+  const std::vector<Sphere> below = volumes::asBalls(sides.below), above = volumes::asBalls(sides.above);
+  const std::array<Capsule, 2> pair{rounded(two.first, below, args.round), rounded(two.second, above, args.round)};
+  const double union_m3 = volumes::capsuleUnionVolume(pair);
+  if (union_m3 > (1.0 - args.min_gain) * volume(f.capsule)) {
+    std::cerr << "hriprox fit: bone '" << f.link << "': two capsules save under " << 100 * args.min_gain
+              << " % (" << volume(f.capsule) * 1e6 << " -> " << union_m3 * 1e6 << " cm3): one capsule\n";
+    return std::nullopt;
+  }
+  f.capsule = pair[0];
+  f.second = pair[1];
+  f.normal = two.normal;
+  f.offset = two.offset;
+  f.union_m3 = union_m3;
+  bone.start = pair[0].a;
+  bone.end = pair[0].b;
+  bone.surface_radius = pair[0].radius;
+  Bone second = bone;
+  second.name = bone.name + "_2";
+  second.start = pair[1].a;
+  second.end = pair[1].b;
+  second.surface_radius = pair[1].radius;
+  return second;
+}
+
 Skeleton fitModel(const FitArgs& args, std::vector<Fitted>& out) {
   if (!fs::is_directory(args.meshes)) throw InputError(args.meshes, 0, "--meshes", "a directory holding one mesh per bone");
   io::LoadOptions lo;
@@ -169,7 +219,9 @@ Skeleton fitModel(const FitArgs& args, std::vector<Fitted>& out) {
     b.end = f.capsule.b;
     b.child = -1;
     b.surface_radius = f.capsule.radius;
+    const std::optional<Bone> second = args.capsules_per_link == 2 ? splitLink(args, m, f, b) : std::nullopt;
     s.addBone(b);
+    if (second) s.addBone(*second);
     out.push_back(std::move(f));
   }
   return s;
@@ -182,6 +234,13 @@ std::string comment(const Fitted& f) {
   const double cap = volume(f.capsule) * 1e6;
   c << "fitted to";
   for (const std::string& g : f.geometry) c << (&g == &f.geometry.front() ? " " : "; ") << fs::path(g.substr(0, g.find(' '))).filename().string() << (g.find(' ') != std::string::npos ? g.substr(g.find(' ')) : "");
+  if (f.second) {
+    const double both = f.union_m3 * 1e6;
+    c << "\ncut in two at n.x = " << std::setprecision(5) << f.offset << " m, n = (" << f.normal.x() << ", " << f.normal.y()
+      << ", " << f.normal.z() << ") with bone " << f.link << "_2" << std::setprecision(1) << ": union " << both << " cm3";
+    if (f.geometry_m3) c << ", geometry " << *f.geometry_m3 * 1e6 << " cm3: waste " << both - *f.geometry_m3 * 1e6 << " cm3";
+    return c.str();
+  }
   c << "\ncapsule " << cap << " cm3, convex hull " << f.hull_m3 * 1e6 << " cm3";
   if (f.geometry_m3) c << ", geometry " << *f.geometry_m3 * 1e6 << " cm3: waste " << cap - *f.geometry_m3 * 1e6 << " cm3";
   else c << ": waste against the hull " << cap - f.hull_m3 * 1e6 << " cm3";
@@ -193,11 +252,16 @@ nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 void runFit(const FitArgs& args) {
   if (args.directions < 1) throw InputError("", 0, "--directions", "at least 1 direction");
   if (!(args.round >= 0 && args.round <= 0.01)) throw InputError("", 0, "--round", "a step in [0, 0.01] m");
+  if (args.capsules_per_link != 1 && args.capsules_per_link != 2)
+    throw InputError("", 0, "--capsules-per-link", "1 or 2, got " + std::to_string(args.capsules_per_link));
+  if (!(args.min_gain >= 0.0 && args.min_gain < 1.0)) throw InputError("", 0, "--min-gain", "a fraction in [0, 1)");
   std::vector<Fitted> fitted;
   Skeleton s;
   const io::SourceKind kind = io::sourceKind(args.source);
   if (kind == io::SourceKind::Urdf) {
     if (!args.meshes.empty()) throw InputError("", 0, "--meshes", "no --meshes with a URDF (its links name their meshes)");
+    if (args.capsules_per_link != 1)
+      throw InputError(args.source, 0, "--capsules-per-link", "1 for a URDF (two capsules need a model file with --meshes)");
     s = fitUrdf(args, fitted);
   } else if (kind == io::SourceKind::Model) {
     if (args.meshes.empty()) throw InputError(args.source, 0, "--meshes", "a mesh directory for a model file (--meshes DIR)");
@@ -206,11 +270,15 @@ void runFit(const FitArgs& args) {
     throw InputError(args.source, 0, "SOURCE", "a URDF or a model file with --meshes (a BVH has no geometry)");
   }
 
+  if (!args.name.empty()) s.name = args.name;
   io::ModelComments comments;
   std::ostringstream header;
   header << "Bones fitted by `hriprox fit " << fs::path(args.source).filename().string()
          << (args.meshes.empty() ? "" : " --meshes DIR") << "`: the minimum-volume capsule of each link's geometry\n"
          << "with its axis free in the link frame (segment ends rounded to " << args.round << " m, radius rounded up).";
+  if (args.capsules_per_link == 2)
+    header << "\n--capsules-per-link 2: a link's mesh is cut by a plane into two parts, each with its own capsule\n"
+           << "(bone NAME_2), where the two save at least " << 100 * args.min_gain << " % of the one capsule's volume.";
   comments.header = header.str();
   for (const Fitted& f : fitted) comments.bones[f.link] = comment(f);
   const std::string yaml = io::writeModelYaml(s, comments);
@@ -227,9 +295,15 @@ void runFit(const FitArgs& args) {
       j["links"].push_back({{"link", f.link},
                             {"geometry", f.geometry},
                             {"capsule", {{"a", vec(f.capsule.a)}, {"b", vec(f.capsule.b)}, {"r", f.capsule.radius}}},
-                            {"capsule_m3", volume(f.capsule)},
+                            {"capsule_m3", f.second ? f.union_m3 : volume(f.capsule)},
                             {"geometry_m3", f.geometry_m3 ? nlohmann::json(*f.geometry_m3) : nlohmann::json(nullptr)},
                             {"hull_m3", f.hull_m3}});
+    for (std::size_t k = 0; k < fitted.size(); ++k)
+      if (fitted[k].second) {
+        const Capsule& c = *fitted[k].second;
+        j["links"][k]["second_capsule"] = {{"a", vec(c.a)}, {"b", vec(c.b)}, {"r", c.radius}};
+        j["links"][k]["cut"] = {{"normal", vec(fitted[k].normal)}, {"offset", fitted[k].offset}};
+      }
     std::ofstream o(args.json);
     if (!(o << j.dump(2) << '\n')) throw InputError(args.json, 0, "--json", "a writable file");
   }
@@ -247,7 +321,12 @@ const bool registered = registerCommand(
           "says what it holds, its volume and its waste. Links without geometry get no bone and\n"
           "are listed on standard error. A mesh that cannot be found or read is an error (exit 2).\n"
           "--json FILE: {\"links\": [{\"link\", \"geometry\", \"capsule\": {\"a\", \"b\", \"r\"},\n"
-          "\"capsule_m3\", \"geometry_m3\" (null when unknown), \"hull_m3\"}]}, link frame, m, m^3.");
+          "\"capsule_m3\", \"geometry_m3\" (null when unknown), \"hull_m3\"}]}, link frame, m, m^3.\n"
+          "--capsules-per-link 2 (model file with --meshes): each link's mesh is also cut by a plane\n"
+          "into two parts with a capsule each (every vertex and every crossing of an edge with the\n"
+          "plane inside its part's capsule, so the two hold the mesh); kept, as bones NAME and\n"
+          "NAME_2, where they save at least --min-gain of the one capsule's volume. In --json such a\n"
+          "link also has \"second_capsule\" and \"cut\" {\"normal\", \"offset\"}, and capsule_m3 is the union's.");
       sub.add_option("source", args->source, "URDF or model file")->required();
       sub.add_option("--package", args->packages, "URDF package:// location NAME=DIR (repeatable)");
       sub.add_option("--meshes", args->meshes, "Mesh directory for a model file SOURCE");
@@ -255,6 +334,10 @@ const bool registered = registerCommand(
       sub.add_option("--json", args->json, "Also write the fits as JSON");
       sub.add_option("--directions", args->directions, "Directions of the global search")->capture_default_str();
       sub.add_option("--round", args->round, "Round segment ends to this step (m; 0: no rounding)")->capture_default_str();
+      sub.add_option("--name", args->name, "Name of the written model (default: the source's)");
+      sub.add_option("--capsules-per-link", args->capsules_per_link, "1, or 2: cut a link's mesh in two where it pays")
+          ->capture_default_str();
+      sub.add_option("--min-gain", args->min_gain, "With 2: the least fraction of volume a cut must save")->capture_default_str();
       sub.callback([args] { runFit(*args); });
     });
 

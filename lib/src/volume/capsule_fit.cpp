@@ -64,10 +64,12 @@ LineFit fitOnLine(const std::vector<AxialPoint>& ap, int samples) {
     hi = std::max(hi, p.s);
   }
   // Golden section (convex in t) to 1e-9 of the extent: r_hi only bounds the radius search.
+  // Bounded in steps: when the extent is a few ulps of the positions (points in a plane across
+  // the line), rounding can keep hi − lo from shrinking (60 steps shrink it by 1e-12).
   {
     const double g = (std::sqrt(5.0) - 1.0) / 2.0, tol = 1e-9 * (hi - lo + 1e-300);
     double c = hi - g * (hi - lo), d = lo + g * (hi - lo), fc = sphere_r(c), fd = sphere_r(d);
-    while (hi - lo > tol) {
+    for (int it = 0; it < 60 && hi - lo > tol; ++it) {
       if (fc < fd) {
         hi = d; d = c; fd = fc; c = hi - g * (hi - lo); fc = sphere_r(c);
       } else {
