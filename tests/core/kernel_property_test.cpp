@@ -1,7 +1,7 @@
 // Property tests of the capsule signed distance over 2·10⁵ random pairs (generic and every
 // degenerate class, scales 1e-6 to 1e3 m): symmetry, invariance under rigid motions, zero-length
 // capsule = sphere oracle, exact radius inflation, witnesses on the surfaces with |p_b − p_a| =
-// |d| and a unit normal from a to b; a sample is also checked against the exact reference.
+// |d| and a unit normal from a to b; every case is also checked against the exact reference.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -22,7 +22,7 @@ using Eigen::Vector3d;
 using testing::kDoubleEps;
 
 constexpr int kCases = 200000;
-constexpr int kExactEvery = 40;  // 5000 of the cases against the rational reference
+constexpr int kExactEvery = 1;  // every case against the rational reference
 
 // Point–segment distance by clamped projection, written independently of the kernel.
 double pointSegmentDistance(const Vector3d& p, const Segment& s) {
@@ -168,6 +168,8 @@ TEST(KernelProperties, HoldOnRandomAndDegeneratePairs) {
   std::printf("worst / scene scale over %d pairs: symmetry %.2e  motion %.2e  sphere %.2e  "
               "inflation %.2e  surface %.2e  |pb-pa|=|d| %.2e  exact %.2e\n",
               kCases, w.symmetry, w.motion, w.sphere, w.inflation, w.surface, w.gap, w.exact);
+  // The README's figure: worst error 6.4e-16 of the scene scale against the exact reference.
+  EXPECT_LT(w.exact, 6.45e-16);
 }
 
 }  // namespace

@@ -5,6 +5,9 @@
 // rate steps at several sampling periods.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+
 #include <Eigen/Dense>
 #include <cmath>
 #include <cstdio>
@@ -366,6 +369,37 @@ TEST(RateAccuracy, AdaptiveWindowBeatsFiniteDifferenceOnSlowMotionAtSmallPeriods
       // Adding a ramp to every sample leaves the end-fit windows unchanged and adds exactly
       // the ramp's slope to the rate: both ramps have the same error.
       EXPECT_NEAR(aw_by_signal[0], aw_by_signal[1], 1e-9);
+    }
+  }
+}
+
+// The README's rows of the table above, at the precision it prints, and its "10–20×".
+TEST(RateAccuracy, TheReadmeRows) {
+  const double eps = 0.0052;
+  struct Row {
+    const char* signal;
+    double dt, sigma, fd, aw, bf, tol;  // tol: half a unit of the last printed digit
+  };
+  const Row rows[] = {{"ramp 2 rad/s", 0.01, eps / 4, 0.184, 0.009, 0.0025, 5e-4},
+                      {"sine 0.3 rad 0.1 Hz", 0.01, eps / 4, 0.184, 0.016, 0.014, 5e-4},
+                      {"rate step 0 -> 0.3 rad/s", 0.01, eps / 4, 0.184, 0.016, 0.019, 5e-4},
+                      {"sine 0.5 rad 1.5 Hz", 0.01, eps / 4, 0.242, 0.437, 0.619, 5e-4},
+                      {"ramp 2 rad/s", 0.001, eps / 2, 3.64, 2.21, 1.10, 5e-3}};
+  const auto all = signals();
+  for (const Row& row : rows) {
+    SCOPED_TRACE(row.signal);
+    const auto s = std::find_if(all.begin(), all.end(), [&](const Signal& x) { return std::string(x.name) == row.signal; });
+    ASSERT_NE(s, all.end());
+    const double fd = rmsError(RateEstimator::FiniteDifference, *s, row.dt, row.sigma, eps, 99);
+    const double aw = rmsError(RateEstimator::AdaptiveWindow, *s, row.dt, row.sigma, eps, 99);
+    const double bf = rmsError(RateEstimator::AdaptiveWindowBestFit, *s, row.dt, row.sigma, eps, 99);
+    EXPECT_NEAR(fd, row.fd, row.tol);
+    EXPECT_NEAR(aw, row.aw, row.tol);
+    EXPECT_NEAR(bf, row.bf, row.bf < 0.01 ? 5e-5 : row.tol);
+    // Slow and steady motion at 10 ms, noise ε/4: finite differences are 10–20× noisier.
+    if (row.dt == 0.01 && row.fd < 0.2) {
+      EXPECT_GE(fd / aw, 10.0);
+      EXPECT_LE(fd / aw, 21.0);
     }
   }
 }
