@@ -28,16 +28,10 @@ constexpr double kPi = std::numbers::pi;
 using testing::append;
 using testing::box;
 
-double distanceToCapsuleAxis(const Eigen::Vector3d& p, const Capsule& c) {
-  const Eigen::Vector3d d = c.b - c.a;
-  const double len2 = d.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - c.a).dot(d) / len2, 0.0, 1.0) : 0.0;
-  return (p - (c.a + t * d)).norm();
-}
-
 bool inUnion(const Eigen::Vector3d& p, const TwoCapsuleFit& f) {
-  return distanceToCapsuleAxis(p, f.first) <= f.first.radius + 1e-12 ||
-         distanceToCapsuleAxis(p, f.second) <= f.second.radius + 1e-12;
+  const std::span<const Eigen::Vector3d> one(&p, 1);
+  return farthestFromSegment(one, f.first) <= f.first.radius + 1e-12 ||
+         farthestFromSegment(one, f.second) <= f.second.radius + 1e-12;
 }
 
 TEST(CapsuleUnionVolume, ClosedForms) {

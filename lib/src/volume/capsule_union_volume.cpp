@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "hriprox/error.hpp"
+#include "interval_union.hpp"
 
 namespace hriprox::volumes {
 namespace {
@@ -65,23 +66,6 @@ Interval capsuleChord(const Capsule& c, double x, double y) {
   return out;
 }
 
-// Length of the union of intervals (sorted in place by start; empty ones skipped).
-double unionLength(std::vector<Interval>& iv) {
-  std::erase_if(iv, [](const Interval& i) { return !(i.first <= i.second); });
-  if (iv.empty()) return 0.0;
-  std::sort(iv.begin(), iv.end());
-  double total = 0.0, a = iv[0].first, b = iv[0].second;
-  for (std::size_t k = 1; k < iv.size(); ++k) {
-    if (iv[k].first > b) {
-      total += b - a;
-      a = iv[k].first;
-      b = iv[k].second;
-    } else {
-      b = std::max(b, iv[k].second);
-    }
-  }
-  return total + (b - a);
-}
 
 }  // namespace
 

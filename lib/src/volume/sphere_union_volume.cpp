@@ -6,29 +6,9 @@
 #include <vector>
 
 #include "hriprox/error.hpp"
+#include "interval_union.hpp"
 
 namespace hriprox::volumes {
-namespace {
-
-// Length of the union of intervals (sorted in place by start).
-double unionLength(std::vector<std::pair<double, double>>& iv) {
-  if (iv.empty()) return 0.0;
-  std::sort(iv.begin(), iv.end());
-  double total = 0.0, a = iv[0].first, b = iv[0].second;
-  for (std::size_t k = 1; k < iv.size(); ++k) {
-    if (iv[k].first > b) {
-      total += b - a;
-      a = iv[k].first;
-      b = iv[k].second;
-    } else {
-      b = std::max(b, iv[k].second);
-    }
-  }
-  return total + (b - a);
-}
-
-}  // namespace
-
 SphereUnionVolume sphereUnionVolume(std::span<const Sphere> spheres, int columns) {
   if (columns < 1) throw InputError("", 0, "columns", "at least one column");
   SphereUnionVolume out;

@@ -34,22 +34,28 @@ MeshCut cutMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double offse
 
 namespace {
 
-// The principal axis (largest spread) of a point set and its centroid.
-std::pair<Eigen::Vector3d, Eigen::Vector3d> principalAxis(const std::vector<Eigen::Vector3d>& points) {
+// The centroid of a point set and its principal axes, largest spread first.
+struct PrincipalAxes {
+  Eigen::Vector3d mean;
+  std::array<Eigen::Vector3d, 3> axes;
+};
+PrincipalAxes principalAxes(const std::vector<Eigen::Vector3d>& points) {
   Eigen::Vector3d mean = Eigen::Vector3d::Zero();
   for (const Eigen::Vector3d& v : points) mean += v;
   mean /= static_cast<double>(points.size());
   Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
   for (const Eigen::Vector3d& v : points) cov += (v - mean) * (v - mean).transpose();
   const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  return {mean, eig.eigenvectors().col(2).normalized()};
+  return {mean, {eig.eigenvectors().col(2).normalized(), eig.eigenvectors().col(1).normalized(),
+                 eig.eigenvectors().col(0).normalized()}};
 }
 
 // A quick capsule for ranking cuts: the exact optimum on the side's principal axis (a side
 // whose points all coincide gets the ball around them).
 Capsule quickCapsule(const std::vector<Eigen::Vector3d>& points) {
-  const auto [mean, axis] = principalAxis(points);
-  return fitCapsuleOnLine(points, mean, axis.allFinite() && axis.norm() > 0.5 ? axis : Eigen::Vector3d::UnitZ());
+  const PrincipalAxes p = principalAxes(points);
+  const Eigen::Vector3d& axis = p.axes[0];
+  return fitCapsuleOnLine(points, p.mean, axis.allFinite() && axis.norm() > 0.5 ? axis : Eigen::Vector3d::UnitZ());
 }
 
 struct Cut {
@@ -67,13 +73,7 @@ TwoCapsuleFit fitTwoCapsules(const TriangleMesh& mesh, const Eigen::Vector3d& ax
   if (options.finalists < 1) throw InputError("", 0, "finalists", "at least one cut fitted in full");
   std::vector<Eigen::Vector3d> axes;
   if (axis.norm() > 0.0) axes.push_back(axis.normalized());
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (const Eigen::Vector3d& v : mesh.vertices) mean += v;
-  mean /= static_cast<double>(mesh.vertices.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (const Eigen::Vector3d& v : mesh.vertices) cov += (v - mean) * (v - mean).transpose();
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  for (int k = 2; k >= 0; --k) axes.push_back(eig.eigenvectors().col(k).normalized());
+  for (const Eigen::Vector3d& a : principalAxes(mesh.vertices).axes) axes.push_back(a);
 
   // Every cut ranked by its quick capsules.
   std::vector<Cut> cuts;
