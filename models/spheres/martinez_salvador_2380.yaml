@@ -25,7 +25,7 @@
 #   the human, split to minimise the largest covering excess at the model's bones.
 #
 # Human (68 spheres): the human model is capsules, so each link's capsule is covered by its
-# count of equal spheres on the axis (hriprox/bullet/sphere_covering.hpp), recomputed every
+# count of equal spheres on the axis (hriprox/volume/sphere_covering.hpp), recomputed every
 # frame; the counts minimise the largest covering excess R - r at the lengths of
 # the human 'human' of models/scenarios/assembly.yaml. The excess does not grow with the dynamic radius.
 # Each link gives L, r and the excess at those lengths, and at the nominal lengths of

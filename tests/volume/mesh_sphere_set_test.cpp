@@ -14,7 +14,7 @@
 
 #include "hriprox/backends.hpp"
 #include "hriprox/bullet/bullet_backend.hpp"
-#include "hriprox/bullet/sphere_covering.hpp"
+#include "hriprox/volume/sphere_covering.hpp"
 #include "hriprox/bullet/sphere_set_model.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"

@@ -3,7 +3,7 @@
 // (volumes::splitSpheresOverMeshes: every triangle held, excess bound per link), stored as
 // link_spheres in the link frames. Human: the given total split over the human's capsules (the
 // human model is capsules) for the skeleton actually replayed, each link covered by its count
-// of equal spheres on the capsule axis (hriprox/bullet/sphere_covering.hpp).
+// of equal spheres on the capsule axis (hriprox/volume/sphere_covering.hpp).
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -13,7 +13,7 @@
 #include <sstream>
 
 #include "command.hpp"
-#include "hriprox/bullet/sphere_covering.hpp"
+#include "hriprox/volume/sphere_covering.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/forward_kinematics.hpp"
 #include "hriprox/io/bone_meshes.hpp"
@@ -72,8 +72,8 @@ std::vector<int> splitOverCapsules(const std::vector<Capsule>& caps, int total, 
   for (int given = static_cast<int>(caps.size()); given < total; ++given) {
     std::size_t worst = 0;
     for (std::size_t l = 1; l < caps.size(); ++l)
-      if (coveringExcess(caps[l].length(), caps[l].radius, k[l]) >
-          coveringExcess(caps[worst].length(), caps[worst].radius, k[worst]))
+      if (volumes::coveringExcess(caps[l].length(), caps[l].radius, k[l]) >
+          volumes::coveringExcess(caps[worst].length(), caps[worst].radius, k[worst]))
         worst = l;
     ++k[worst];
   }
@@ -188,7 +188,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     << "#   the human, split to minimise the largest covering excess at the model's bones.\n"
     << "#\n"
     << "# Human (" << args.human_spheres << " spheres): the human model is capsules, so each link's capsule is covered by its\n"
-    << "# count of equal spheres on the axis (hriprox/bullet/sphere_covering.hpp), recomputed every\n"
+    << "# count of equal spheres on the axis (hriprox/volume/sphere_covering.hpp), recomputed every\n"
     << "# frame; the counts minimise the largest covering excess R - r at the lengths of\n"
     << "# " << used_name << ". The excess does not grow with the dynamic radius.\n"
     << "# Each link gives L, r and the excess at those lengths, and at the nominal lengths of\n"
@@ -197,8 +197,8 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     << "actors:\n";
   double worst_used = 0, worst_nominal = 0;
   for (std::size_t l = 0; l < used.size(); ++l) {
-    worst_used = std::max(worst_used, coveringExcess(used[l].length(), used[l].radius, human_k[l]));
-    worst_nominal = std::max(worst_nominal, coveringExcess(nominal[l].length(), nominal[l].radius, human_k[l]));
+    worst_used = std::max(worst_used, volumes::coveringExcess(used[l].length(), used[l].radius, human_k[l]));
+    worst_nominal = std::max(worst_nominal, volumes::coveringExcess(nominal[l].length(), nominal[l].radius, human_k[l]));
   }
   y << "  human:  # " << args.human_spheres << " spheres; largest excess " << mm(worst_used) << " mm (replayed lengths), "
     << mm(worst_nominal) << " mm (nominal)\n";
@@ -206,14 +206,14 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     const Capsule& u = used[l];
     const Capsule& n = nominal[l];
     y << "    " << padded(human.bones()[l].name + ":", 17) << padded(std::to_string(human_k[l]), 3) << " # L " << num(u.length(), "%.3f")
-      << " m, r " << num(u.radius, "%.4f") << " m: excess " << mm(coveringExcess(u.length(), u.radius, human_k[l]))
-      << " mm; nominal L " << num(n.length(), "%.3f") << " m: " << mm(coveringExcess(n.length(), n.radius, human_k[l]))
+      << " m, r " << num(u.radius, "%.4f") << " m: excess " << mm(volumes::coveringExcess(u.length(), u.radius, human_k[l]))
+      << " mm; nominal L " << num(n.length(), "%.3f") << " m: " << mm(volumes::coveringExcess(n.length(), n.radius, human_k[l]))
       << " mm\n";
   }
   double worst_mesh = 0, worst_capsule = 0;
   for (std::size_t l = 0; l < sets.size(); ++l) {
     worst_mesh = std::max(worst_mesh, excess[l]);
-    worst_capsule = std::max(worst_capsule, coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l]));
+    worst_capsule = std::max(worst_capsule, volumes::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l]));
   }
   y << "  robot:  # " << args.robot_spheres << " spheres covering the capsules, largest excess " << mm(worst_capsule)
     << " mm; with its meshes " << args.robot_spheres << " on the meshes (link_spheres), largest excess " << mm(worst_mesh)
@@ -223,7 +223,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     const std::size_t k = rounded[l].size();
     y << "    " << padded(b.name + ":", 7) << padded(std::to_string(robot_k[l]), 3) << " # capsule L "
       << num(robot_caps[l].length(), "%.3f") << " m, r " << num(robot_caps[l].radius, "%.4f") << " m: excess "
-      << mm(coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l])) << " mm; "
+      << mm(volumes::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l])) << " mm; "
       << fs::path(io::boneMeshPath(b, robot_path, mesh_dir)).filename().string() << ": " << k
       << (k == 1 ? " sphere" : " spheres") << ", excess " << mm(excess[l]) << " mm (g " << num(sets[l].grid_spacing * 1e3, "%.1f")
       << " mm)\n";
@@ -237,7 +237,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   y << "  human:\n";
   for (std::size_t l = 0; l < used.size(); ++l)
     y << "    " << human.bones()[l].name << ": {length: " << num(used[l].length(), "%.7f")
-      << ", excess: " << num(coveringExcess(used[l].length(), used[l].radius, human_k[l]), "%.7f") << "}\n";
+      << ", excess: " << num(volumes::coveringExcess(used[l].length(), used[l].radius, human_k[l]), "%.7f") << "}\n";
   y << "# Robot spheres, link frame (the frame of the link's mesh), metres: [x, y, z, r].\n"
     << "link_spheres:\n";
   for (std::size_t l = 0; l < sets.size(); ++l) {

@@ -10,7 +10,7 @@
 #include "hriprox/io/model_file.hpp"
 #include "hriprox/backends.hpp"
 #include "hriprox/bullet/bullet_backend.hpp"
-#include "hriprox/bullet/sphere_covering.hpp"
+#include "hriprox/volume/sphere_covering.hpp"
 #include "hriprox/volume/sphere_union_volume.hpp"
 
 namespace hriprox::cli {
@@ -84,7 +84,7 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
       const int k = per_link[b];
       std::vector<Eigen::Vector3d> centres(k);
       std::vector<double> params(k);
-      const CapsuleCovering cov = coverCapsule(r.model_capsule, centres, params);
+      const volumes::CapsuleCovering cov = volumes::coverCapsule(r.model_capsule, centres, params);
       std::vector<Sphere> spheres;
       for (const auto& c : centres) spheres.push_back({c, cov.radius});
       r.sphere_sets[name] = volumes::sphereUnionVolume(spheres, 512);

@@ -8,7 +8,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "hriprox/bullet/sphere_covering.hpp"
+#include "hriprox/volume/sphere_covering.hpp"
 #include "hriprox/error.hpp"
 #include "hriprox/pair_accumulator.hpp"
 #include "hriprox/segment_distance.hpp"
@@ -206,7 +206,7 @@ struct BulletBackend::Impl {
         }
         continue;
       }
-      const CapsuleCovering cov = coverCapsule(caps[l], std::span(a.centres).subspan(first, count),
+      const volumes::CapsuleCovering cov = volumes::coverCapsule(caps[l], std::span(a.centres).subspan(first, count),
                                                std::span(a.params).subspan(first, count));
       a.link_excess[l] = cov.excess;
       for (std::uint32_t s = first; s < first + count; ++s) {

@@ -35,7 +35,7 @@ namespace hriprox {
 // to 1.0e-7 m at 1e-6 m (worst of 24 400 exact reference cases, `hriprox distance --check`;
 // the contract leaves a factor 4), though within 1e-14 of the scale on generic pairs at
 // metre scale (fcl_characterization_test). A covering's
-// excess is R − r of its k spheres (hriprox/bullet/sphere_covering.hpp).
+// excess is R − r of its k spheres (hriprox/volume/sphere_covering.hpp).
 struct BackendOptions {
   // Bullet sphere-set backends: spheres per link when covering each capsule (0 = default, 4;
   // for bullet_2380/1886 it applies to links the model does not name), or a sphere-set model
