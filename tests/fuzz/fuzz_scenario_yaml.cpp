@@ -1,9 +1,12 @@
-// Fuzzes the scenario reader on small files, so that it fuzzes the reader and not the disk: a
-// workspace written once per process (laid out as models/ is) holds the project's model files
-// (a few kB each), a tiny robot, human, capture and joint CSV for the seeds of
-// tests/fuzz/seeds/fuzz_scenario_yaml/, and a cut Boxing_Toes capture (its hierarchy and 40 of
-// its frames over the same 30.7 s), which data:bvh-assimp/Boxing_Toes.bvh finds there through
-// HRIPROX_DATA_DIR. Relative paths resolve against the workspace's scenarios/ folder.
+// Fuzzes the scenario reader on small files, so that it fuzzes the reader and not the disk or
+// the model reader (fuzzed by fuzz_model_yaml): a workspace written once per process (laid out
+// as models/ is) holds the project's models and BVH mapping without their comments (more than
+// half of each file, and of yaml-cpp's work on it), a tiny robot, human, capture and joint CSV
+// for the seeds of tests/fuzz/seeds/fuzz_scenario_yaml/, and a cut Boxing_Toes capture (its
+// hierarchy unindented and 10 of its frames over the same 30.7 s), which
+// data:bvh-assimp/Boxing_Toes.bvh finds there through HRIPROX_DATA_DIR. Relative paths resolve
+// against the workspace's scenarios/ folder. Each of these is read again for every input that
+// names it: their size is the floor of an execution's cost.
 #include <unistd.h>
 
 #include <algorithm>
@@ -27,16 +30,17 @@ namespace fs = std::filesystem;
 
 void writeFile(const fs::path& path, const std::string& text) { std::ofstream(path, std::ios::binary) << text; }
 
-// Boxing_Toes.bvh with 40 of its frames, evenly spaced, at the frame time that keeps its length.
+// Boxing_Toes.bvh with 10 of its frames, evenly spaced, at the frame time that keeps its length.
 std::string cutCapture(const std::string& path) {
   std::ifstream in(path);
   std::string line, head;
-  while (std::getline(in, line) && line.rfind("MOTION", 0) != 0) head += line + '\n';
+  while (std::getline(in, line) && line.rfind("MOTION", 0) != 0)
+    head += line.substr(std::min(line.find_first_not_of(" \t"), line.size())) + '\n';
   std::getline(in, line);  // Frames: N
   const long frames = std::stol(line.substr(line.find(':') + 1));
   std::getline(in, line);  // Frame Time: dt
   const double dt = std::stod(line.substr(line.find(':') + 1));
-  constexpr long kKept = 40;
+  constexpr long kKept = 10;
   const long step = std::max(1L, (frames - 1) / (kKept - 1));
   std::ostringstream out;
   out.precision(17);
@@ -47,6 +51,22 @@ std::string cutCapture(const std::string& path) {
   return out.str();
 }
 
+// A YAML file without its comments and blank lines. A line with a quote before its '#' is kept
+// whole (the '#' may be inside a string).
+std::string withoutComments(const fs::path& path) {
+  std::ifstream in(path);
+  std::string line, out;
+  while (std::getline(in, line)) {
+    const std::size_t hash = line.find('#');
+    if (hash != std::string::npos && (hash == 0 || line[hash - 1] == ' ') &&
+        line.find_first_of("'\"") > hash)
+      line.erase(hash);
+    line.erase(line.find_last_not_of(' ') + 1);
+    if (!line.empty()) out += line + '\n';
+  }
+  return out;
+}
+
 struct Workspace {
   fs::path root;
   Workspace() : root(fs::temp_directory_path() / ("hriprox_fuzz_scenario_" + std::to_string(getpid()))) {
@@ -54,7 +74,7 @@ struct Workspace {
       fs::create_directories(root / sub);
     const fs::path models = fs::path(HRIPROX_SOURCE_DIR) / "models";
     for (const char* f : {"robots/pa10.yaml", "human/gypsy18.yaml", "bvh/boxing_toes.yaml"})
-      fs::copy_file(models / f, root / f, fs::copy_options::overwrite_existing);
+      writeFile(root / f, withoutComments(models / f));
     writeFile(root / "robots/tiny.yaml",
               "name: tiny_arm\nnodes:\n  - name: base\n    bone: {to: link, radius: 0.1}\n"
               "  - name: link\n    parent: base\n    offset: [0, 0, 0.3]\n"

@@ -108,6 +108,41 @@ TEST(FuzzRegressions, ScenarioYamlAndTheProjectScenarios) {
   EXPECT_GE(replay(inputsOf("fuzz_scenario_yaml"), fuzzScenarioYaml), 2u);
 }
 
+// The fuzz workspace (rewritten models, cut capture) keeps the project's scenarios and the tiny
+// seed valid, so that the fuzzer starts from inputs that reach every part of the reader; and
+// the rewritten models are the project's: each actor has the same nodes and bones as when the
+// scenario is read from models/.
+TEST(FuzzRegressions, TheFuzzWorkspaceAcceptsTheProjectScenarios) {
+  std::vector<fs::path> scenarios = filesIn(kSource / "models/scenarios", ".yaml");
+  ASSERT_GE(scenarios.size(), 3u);
+  std::vector<std::shared_ptr<hriprox::scenario::Scenario>> from_models;
+  for (const fs::path& path : scenarios) from_models.push_back(hriprox::io::readScenario(path.string()));
+  scenarios.push_back(kSource / "tests/fuzz/seeds/fuzz_scenario_yaml/tiny.yaml");
+  for (std::size_t i = 0; i < scenarios.size(); ++i) {
+    SCOPED_TRACE(scenarios[i].string());
+    std::ifstream in(scenarios[i]);
+    const std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::shared_ptr<hriprox::scenario::Scenario> sc;
+    ASSERT_NO_THROW(sc = hriprox::io::parseScenario(text, scenarios[i].string(), scenarioDir()));
+    EXPECT_GT(sc->frameCount(), 0u);
+    if (i >= from_models.size()) continue;
+    ASSERT_EQ(sc->actors.size(), from_models[i]->actors.size());
+    EXPECT_EQ(sc->frameCount(), from_models[i]->frameCount());
+    for (std::size_t a = 0; a < sc->actors.size(); ++a) {
+      const hriprox::Skeleton& fuzzed = *sc->actors[a].skeleton;
+      const hriprox::Skeleton& real = *from_models[i]->actors[a].skeleton;
+      ASSERT_EQ(fuzzed.nodes().size(), real.nodes().size());
+      ASSERT_EQ(fuzzed.bones().size(), real.bones().size());
+      for (std::size_t n = 0; n < real.nodes().size(); ++n) {
+        EXPECT_EQ(fuzzed.nodes()[n].name, real.nodes()[n].name);
+        EXPECT_TRUE(fuzzed.nodes()[n].offset.isApprox(real.nodes()[n].offset, 1e-12)) << real.nodes()[n].name;
+      }
+      for (std::size_t b = 0; b < real.bones().size(); ++b)
+        EXPECT_NEAR(fuzzed.bones()[b].surface_radius, real.bones()[b].surface_radius, 1e-12);
+    }
+  }
+}
+
 TEST(FuzzRegressions, JointCsv) { EXPECT_GE(replay(inputsOf("fuzz_joint_csv"), fuzzJointCsv), 2u); }
 
 TEST(FuzzRegressions, BvhMappingAndTheProjectMaps) {
