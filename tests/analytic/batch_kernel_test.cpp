@@ -92,7 +92,9 @@ TEST(BatchKernel, MatchesScalarOnAMillionRandomPairs) {
   std::vector<std::pair<Capsule, Capsule>> pairs;
   pairs.reserve(1'000'000);
   for (int i = 0; i < 1'000'000; ++i) pairs.push_back(testing::randomCapsulePair(rng));
-  EXPECT_LE(worstRelativeError(pairs, "random"), 1e-12);
+  // Every pair within 1e-12 (worstRelativeError fails on the first that is not); the README's
+  // figure for the worst of them, on every path of this CPU: 9e-16 of the scale.
+  EXPECT_LE(worstRelativeError(pairs, "random"), 9e-16);
 }
 
 // A random rotation (uniform quaternion).

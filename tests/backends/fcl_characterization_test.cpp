@@ -30,6 +30,7 @@
 #include <cstdio>
 #include <functional>
 #include <random>
+#include <string_view>
 
 #include "backends/quad_reference.hpp"
 #include "hriprox/backends.hpp"
@@ -159,8 +160,20 @@ double worstError(const std::string& backend_name, const DegenerateClass& cls, i
   return worst;
 }
 
+// The README's figures of this table, at the precision it prints them: FCL's worst error per
+// class (value, half a unit of the last printed digit), and the analytic bound in every class.
+struct ReadmeFigure {
+  const char* name;
+  double value, half_unit;
+};
+constexpr ReadmeFigure kReadmeFcl[] = {{"generic", 5e-15, 0.5e-15},
+                                       {"nearly parallel (1e-12..1e-4 rad)", 6e-9, 0.5e-9},
+                                       {"small scale (1e-6)", 3.5e-3, 0.05e-3}};
+constexpr double kReadmeAnalyticBound = 7e-16;  // "stays below 7e-16 in every class"
+
 TEST(FclCharacterization, ErrorPerDegenerateClassWithinBudget) {
   constexpr int kInstances = 400;
+  int readme_rows = 0;
   std::printf("%-36s %12s %12s %12s %12s\n", "class", "fcl", "fcl_broad", "analytic", "budget");
   for (const DegenerateClass& cls : classes()) {
     const double fcl = worstError("fcl", cls, kInstances);
@@ -170,10 +183,17 @@ TEST(FclCharacterization, ErrorPerDegenerateClassWithinBudget) {
     EXPECT_LE(fcl, cls.fcl_budget) << cls.name << ": FCL's error grew";
     EXPECT_LE(broad, cls.fcl_budget) << cls.name << ": FCL broad phase's error grew";
     EXPECT_EQ(broad, fcl) << cls.name << ": both modes run the same narrow phase";
+    EXPECT_LT(analytic, kReadmeAnalyticBound) << cls.name;
+    for (const ReadmeFigure& f : kReadmeFcl)
+      if (std::string_view(f.name) == cls.name) {
+        EXPECT_NEAR(fcl, f.value, f.half_unit) << cls.name << ": the README's figure";
+        ++readme_rows;
+      }
     if (cls.fcl_budget > 1e-13) {
       EXPECT_GE(fcl, 0.1 * cls.fcl_budget) << cls.name << ": FCL got better, tighten the budget";
     }
   }
+  EXPECT_EQ(readme_rows, 3) << "every README figure names a class of this table";
 }
 
 }  // namespace

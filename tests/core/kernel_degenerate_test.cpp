@@ -21,7 +21,11 @@ namespace {
 using testing::Degeneracy;
 using testing::DegenerateScenes;
 
-constexpr double kRelativeBound = 1e-12;  // of the scene scale (issue 2)
+constexpr double kRelativeBound = 1e-12;  // of the scene scale: the contract
+// The README's figure: every class at 1e-6, 1 and 1e3 m within 5e-16 of the scene scale.
+constexpr double kReadmeBound = 5e-16;
+// ... and the textbook routine off by up to 2.4× the scale (at 1e-6 m).
+constexpr double kReadmeTextbookWorst = 2.4;
 constexpr int kCasesPerClass = 1000;
 
 double sceneScale(const Segment& a, const Segment& b) {
@@ -117,6 +121,20 @@ TEST_P(DegenerateClass, MatchesExactReference) {
   EXPECT_LE(e.witness, kRelativeBound);
   EXPECT_LE(e.points, kRelativeBound);
   EXPECT_LE(e.signed_distance, kRelativeBound);
+  EXPECT_LE(e.distance, kReadmeBound);
+  EXPECT_LE(e.witness, kReadmeBound);
+  EXPECT_LE(e.points, kReadmeBound);
+  EXPECT_LE(e.signed_distance, kReadmeBound);
+  EXPECT_LT(e.textbook, kReadmeTextbookWorst + 0.05);
+}
+
+// "Off by up to 2.4× the scale": the worst textbook error over the classes at 1e-6 m, with the
+// seeds of the parameterised test above.
+TEST(DegenerateContrast, TextbookIsOffByUpTo2Point4TimesTheScaleAtOneMicron) {
+  double worst = 0.0;
+  for (const Degeneracy kind : testing::kAllDegeneracies)
+    worst = std::max(worst, measure(kind, 1e-6, 1000 + static_cast<int>(kind) * 10 + std::ilogb(1e-6)).textbook);
+  EXPECT_NEAR(worst, kReadmeTextbookWorst, 0.05);
 }
 
 INSTANTIATE_TEST_SUITE_P(
