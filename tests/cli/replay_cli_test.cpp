@@ -314,6 +314,32 @@ TEST_F(ReplayCli, DemoOnTheAssemblyTaskWithEveryBackend) {
     else
       EXPECT_TRUE(same || no_later) << r.output;
   }
+  // The README shows the comparison of docs/results/demo.txt: every figure of it but the
+  // times (the last seven fields of a backend's row: wall, CPU and query) is what the demo
+  // prints now, and so is every line between the table and the notes.
+  const auto figures = [](const fs::path& file) {
+    std::ifstream in(file);
+    std::vector<std::string> lines;
+    bool table = false;
+    for (std::string line; std::getline(in, line);) {
+      if (line.rfind("backend ", 0) == 0) table = true;
+      if (!table) continue;
+      if (line.rfind("  paper (", 0) == 0) break;
+      std::istringstream fields(line);
+      std::vector<std::string> f{std::istream_iterator<std::string>(fields), {}};
+      const bool row = !f.empty() && line[0] != ' ' && f[0] != "backend";
+      if (row) f.resize(f.size() >= 7 ? f.size() - 7 : 0);
+      std::string kept;
+      for (const std::string& x : f) kept += x + " ";
+      lines.push_back(kept);
+    }
+    return lines;
+  };
+  const auto committed = figures(fs::path(HRIPROX_SOURCE_DIR) / "docs/results/demo.txt");
+  ASSERT_GT(committed.size(), 8u);
+  EXPECT_EQ(figures(out / "demo.txt"), committed)
+      << "the demo's figures changed: run `hriprox demo --no-plots --out out/demo`, copy out/demo/demo.txt to "
+         "docs/results/ and `python3 tools/docs/readme_figures.py update README.md`";
 }
 
 }  // namespace
