@@ -14,6 +14,9 @@ The result files (paths relative to the repository root):
   docs/results/pa10_two_capsules.json  hriprox fit --capsules-per-link 2 --json
   docs/results/compare_assembly.json   hriprox compare --json on the assembly task
   docs/results/demo.txt                the comparison ./tools/dev demo prints (out/demo/demo.txt)
+  bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below), through the
+                                       templates docs/templates/NAME.md: each {{KIND:ARG…}} in
+                                       them becomes a figure of a run (see placeholder())
 Volumes are in cm³ (the files hold cm³, or m³ where a key ends in _m3), lengths in metres.
 """
 import decimal
@@ -22,6 +25,7 @@ import json
 import os
 import re
 import sys
+import textwrap
 
 ROOT = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
 BEGIN = re.compile(r"^<!-- rendered by tools/docs/readme_figures\.py ([a-z_]+) -->$")
@@ -165,6 +169,127 @@ def demo():
     return ["```"] + lines[first:last + 1] + ["```"]
 
 
+# --- Benchmark figures: blocks rendered from docs/templates/NAME.md ------------------------
+# The runs the README quotes (Google Benchmark JSON; medians of the repetitions, CPU time).
+BENCH_RESULTS = {"avx512": "bench/results/2026-12-17-epyc-avx512.json",
+                 "avx2": "bench/results/2026-12-17-epyc-avx2.json",
+                 "readers": "bench/results/readers-2026-12-17-epyc-avx512.json"}
+sys.path.insert(0, os.path.join(ROOT, "tools", "bench"))
+import report  # noqa: E402  (medians, fit, readers: the benchmark report of the same files)
+
+_bench_cache = {}
+
+
+def bench(run):
+    if run not in _bench_cache:
+        _bench_cache[run] = report.medians(os.path.join(ROOT, BENCH_RESULTS[run]))[1]
+    return _bench_cache[run]
+
+
+def sig3(x):
+    """Three significant digits, trailing zeros kept (6.30, 0.582, 13.4); 100 and up whole."""
+    if x >= 100:
+        return fixed(x)
+    digits = 2 - int(decimal.Decimal(repr(float(x))).adjusted())
+    return fixed(x, max(digits, 0))
+
+
+def whole_spaced(x):
+    """Three significant digits as a whole number with spaces between thousands (515 000)."""
+    d = decimal.Decimal(repr(float(x)))
+    q = decimal.Decimal(1).scaleb(d.adjusted() - 2)
+    return f"{int(d.quantize(q, rounding=decimal.ROUND_HALF_UP)):,}".replace(",", " ")
+
+
+def benchmark(run, name):
+    m = bench(run)
+    if name not in m:
+        raise KeyError(f"no benchmark '{name}' in {BENCH_RESULTS[run]}")
+    return m[name]
+
+
+def scaling_exponent(run, backend, what, lo):
+    """Least-squares exponent of `what` (us or pair_tests) against actor pairs >= lo."""
+    pts = sorted((b["actor_pairs"], b[what]) for name, b in bench(run).items()
+                 if name.startswith(f"ScaleScene/{backend}/") and b["actor_pairs"] >= lo)
+    return report.fit(pts)[0]
+
+
+def placeholder(match):
+    """{{KIND:ARG…}}, KIND one of
+      t:NAME  t2:NAME          median CPU time in µs (AVX-512 run, AVX2 run), 3 digits
+      x:A:B   x2:A:B           time of A / time of B, 3 digits
+      c:NAME:COUNTER           a counter (pair_tests …), 3 digits;  c2: of the AVX2 run
+      per:NAME  per2:NAME      ns per item (1e9 / items_per_second), 3 digits
+      ips:NAME                 items per second, 3 digits, whole
+      k:BACKEND:us|pair_tests:LO  k2: …   ScaleScene exponent over actor pairs >= LO, 2 decimals
+      file:RUN                 the file name of a run (avx512, avx2, readers)
+      le:NAME:US  le2:…        "yes" when the time is at most US µs, else "no"
+      le:A:B:R  ge:A:B:R       "yes" when time(A) / time(B) is at most (at least) R, else "no" """
+    kind, *args = match.group(1).split(":")
+    run = "avx2" if kind.endswith("2") else "avx512"
+    kind = kind.rstrip("2")
+    if kind == "t":
+        return sig3(benchmark(run, args[0])["us"])
+    if kind == "x":
+        return sig3(benchmark(run, args[0])["us"] / benchmark(run, args[1])["us"])
+    if kind == "c":
+        return sig3(benchmark(run, args[0])[args[1]])
+    if kind == "per":
+        return sig3(1e9 / benchmark(run, args[0])["items_per_second"])
+    if kind == "ips":
+        return whole_spaced(benchmark(run, args[0])["items_per_second"])
+    if kind == "k":
+        return fixed(scaling_exponent(run, args[0], args[1], float(args[2])), 2)
+    if kind == "file":
+        return os.path.basename(BENCH_RESULTS[args[0]])
+    if kind in ("le", "ge"):  # le:NAME:LIMIT_US (time), ge:A:B:RATIO, le:A:B:RATIO (ratio)
+        value = (benchmark(run, args[0])["us"] if len(args) == 2
+                 else benchmark(run, args[0])["us"] / benchmark(run, args[1])["us"])
+        limit = float(args[-1])
+        return "yes" if (value <= limit if kind == "le" else value >= limit) else "no"
+    raise KeyError(f"unknown placeholder {{{{{match.group(1)}}}}}")
+
+
+def reflow(lines, width=96):
+    """Each paragraph of prose filled to `width` columns again after the figures went in;
+    tables (lines from '|') and blank lines stay as they are."""
+    out, para = [], []
+
+    def flush():
+        if para:
+            # A figure stays on the line of its unit ("1.08 µs"): joined by a no-break space
+            # while filling, a plain space again after.
+            text = re.sub(r"(\d) (µs|ns|s|m|mm|cm³)\b", "\\1\u00a0\\2", " ".join(para))
+            out.extend(l.replace("\u00a0", " ") for l in
+                       textwrap.wrap(text, width, break_long_words=False, break_on_hyphens=False))
+            para.clear()
+
+    for line in lines:
+        if not line.strip() or line.startswith("|"):
+            flush()
+            out.append(line)
+        else:
+            para.append(line.strip())
+    flush()
+    return out
+
+
+def template(name):
+    with open(os.path.join(ROOT, "docs", "templates", name + ".md")) as f:
+        text = f.read().rstrip("\n")
+    return reflow(re.sub(r"\{\{([a-z0-9_]+(?::[^:}]+)*)\}\}", placeholder, text).split("\n"))
+
+
+def bench_readers():
+    import contextlib
+    import io
+    out = io.StringIO()
+    with contextlib.redirect_stdout(out):
+        report.readers(os.path.join(ROOT, BENCH_RESULTS["readers"]))
+    return out.getvalue().rstrip("\n").split("\n")[1:]  # without report.py's own marker line
+
+
 BLOCKS = {
     "volumes_table": volumes_table,
     "volumes_waste": volumes_waste,
@@ -172,7 +297,12 @@ BLOCKS = {
     "compare_table": compare_table,
     "surface_table": surface_table,
     "demo": demo,
+    "bench_readers": bench_readers,
 }
+TEMPLATES = os.path.join(ROOT, "docs", "templates")
+for _t in sorted(os.listdir(TEMPLATES)) if os.path.isdir(TEMPLATES) else []:
+    if _t.endswith(".md"):
+        BLOCKS[_t[:-3]] = (lambda n: lambda: template(n))(_t[:-3])
 
 
 def blocks_of(lines, readme):
