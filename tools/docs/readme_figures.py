@@ -281,6 +281,37 @@ def template(name):
     return reflow(re.sub(r"\{\{([a-z0-9_]+(?::[^:}]+)*)\}\}", placeholder, text).split("\n"))
 
 
+PYTHON_CALLS = {  # python_bench.py's labels -> the call as the README writes it
+    "clearance, distances only (N = 4096)": "`clearance(robot, Q, details=False)`, N = 4096",
+    "clearance, all details (N = 4096)": "`clearance(robot, Q)` (all details), N = 4096",
+    "distance with witnesses (N = 16384)": "`distance(...)` with witnesses, N = 16 384",
+    "distance, witnesses=False (N = 16384)": "`distance(..., witnesses=False)`, N = 16 384",
+}
+
+
+def per_item(seconds):
+    return f"{sig3(seconds * 1e6)} µs" if seconds >= 1e-6 else f"{sig3(seconds * 1e9)} ns"
+
+
+def python_bench():
+    path = "bench/results/python-2026-12-17.json"
+    with open(os.path.join(ROOT, path)) as f:
+        d = json.load(f)
+    load = sum(d["load_average"]) / len(d["load_average"])
+    rows = [f"`bench/python_bench.py` times the module against the C++ benchmarks in one run (`{path}`: "
+            f"{d['cpu']}, {d['isa']}, 2 cores shared at load average {fixed(load)}, C++ and Python taking turns "
+            f"over {d['rounds']} rounds, CPU time):", "",
+            "| Python call | per item | C++ benchmark | per item | Python / C++ throughput |",
+            "|---|---|---|---|---|"]
+    seen = set()
+    for r in d["results"]:
+        cpp = "same" if r["cpp"] in seen else f"`{r['cpp']}`"
+        seen.add(r["cpp"])
+        rows.append(f"| {PYTHON_CALLS[r['python']]} | {per_item(r['python_s'])} | {cpp} | {per_item(r['cpp_s'])} | "
+                    f"{fixed(r['ratio'], 2)} |")
+    return reflow(rows)
+
+
 def bench_readers():
     import contextlib
     import io
@@ -298,6 +329,7 @@ BLOCKS = {
     "surface_table": surface_table,
     "demo": demo,
     "bench_readers": bench_readers,
+    "python_bench": python_bench,
 }
 TEMPLATES = os.path.join(ROOT, "docs", "templates")
 for _t in sorted(os.listdir(TEMPLATES)) if os.path.isdir(TEMPLATES) else []:
