@@ -2,6 +2,9 @@
 # interface and the safety monitor. Depends on Eigen only, so a planner can embed it.
 hriprox_library(core ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(hriprox_core PUBLIC Eigen3::Eigen)
+# internal/ is not installed: what only the build tree's tools and tests use (the PA-10 links
+# of the paper's Table 1, hriprox/volume/pa10_links.hpp).
+target_include_directories(hriprox_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
 
 # hriprox::io — the file readers (YAML models and scenarios, BVH, URDF, CSV, meshes).
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/io/CMakeLists.txt)

@@ -142,11 +142,11 @@ void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules
 }
 
 void ProximityBackend::setLinkMesh(ActorId id, LinkIndex link,
-                                   std::shared_ptr<const volumes::TriangleMesh> mesh) {
+                                   std::shared_ptr<const volume::TriangleMesh> mesh) {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
-  if (mesh) volumes::validate(*mesh, a.name + "/" + a.link_names[link] + " mesh");
+  if (mesh) volume::validate(*mesh, a.name + "/" + a.link_names[link] + " mesh");
   Actor& m = actors_[id];
   m.meshes[link] = std::move(mesh);
   const bool any = std::any_of(m.meshes.begin(), m.meshes.end(), [](const auto& p) { return p != nullptr; });
@@ -155,7 +155,7 @@ void ProximityBackend::setLinkMesh(ActorId id, LinkIndex link,
   onLinkMeshChanged(id, link);
 }
 
-const std::shared_ptr<const volumes::TriangleMesh>& ProximityBackend::linkMesh(ActorId id,
+const std::shared_ptr<const volume::TriangleMesh>& ProximityBackend::linkMesh(ActorId id,
                                                                                LinkIndex link) const {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())

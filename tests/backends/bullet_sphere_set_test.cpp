@@ -227,7 +227,7 @@ TEST(SphereSetModels, MeshFittedSpheresReplaceTheCoveringOfAMeshedLink) {
   const ActorId p = backend->addActor("probe", probe_link);
   EXPECT_EQ(bullet.sphereCount(r, 0), 2);
   EXPECT_EQ(bullet.sphereCount(r), 2u + 3u + 6u * 4u);
-  backend->setLinkMesh(r, 0, std::make_shared<const volumes::TriangleMesh>(testing::box({-0.1, -0.1, 0}, {0.1, 0.1, 0.6})));
+  backend->setLinkMesh(r, 0, std::make_shared<const volume::TriangleMesh>(testing::box({-0.1, -0.1, 0}, {0.1, 0.1, 0.6})));
   EXPECT_EQ(bullet.sphereCount(r, 0), 3);
   EXPECT_EQ(bullet.sphereCount(r, 1), 3);
   EXPECT_TRUE(std::isinf(bullet.coveringExcess(r, 0)));

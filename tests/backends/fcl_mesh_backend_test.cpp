@@ -20,7 +20,7 @@ namespace {
 
 using Eigen::Isometry3d;
 using Eigen::Vector3d;
-using volumes::TriangleMesh;
+using volume::TriangleMesh;
 
 const std::string kStl = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl/";
 
@@ -44,9 +44,9 @@ Capsule randomCapsule(std::mt19937& rng, double spread, double max_length, doubl
 }
 
 // The exact distance of the mesh (world pose) to the capsule, over every triangle.
-volumes::MeshClosest bruteForce(const TriangleMesh& mesh, const Isometry3d& pose, const Capsule& c) {
+volume::MeshClosest bruteForce(const TriangleMesh& mesh, const Isometry3d& pose, const Capsule& c) {
   const Isometry3d inv = pose.inverse();
-  return volumes::closestSegmentMesh(Segment{inv * c.a, inv * c.b}, mesh);
+  return volume::closestSegmentMesh(Segment{inv * c.a, inv * c.b}, mesh);
 }
 
 // Exact triangle–triangle distance over two meshes: for disjoint triangles the minimum is
@@ -62,7 +62,7 @@ double bruteForce(const TriangleMesh& ma, const Isometry3d& pa, const TriangleMe
       for (int e = 0; e < 3; ++e) {
         const Segment edge{from->vertices[static_cast<std::size_t>(t[e])],
                            from->vertices[static_cast<std::size_t>(t[(e + 1) % 3])]};
-        best = std::min(best, volumes::closestSegmentMesh(edge, *to).closest.distance);
+        best = std::min(best, volume::closestSegmentMesh(edge, *to).closest.distance);
       }
   return best;
 }
@@ -92,8 +92,8 @@ void place(Scene& s, const Isometry3d& pose, const Capsule& human, double motion
 
 void checkPair(const PairDistance& p, const TriangleMesh& mesh, const Isometry3d& pose, const Capsule& c,
                double tol) {
-  const volumes::MeshClosest ref = bruteForce(mesh, pose, c);
-  if (volumes::insideMesh(pose.inverse() * c.a, mesh) && ref.closest.distance > 0.0) {
+  const volume::MeshClosest ref = bruteForce(mesh, pose, c);
+  if (volume::insideMesh(pose.inverse() * c.a, mesh) && ref.closest.distance > 0.0) {
     EXPECT_NEAR(p.distance, -(ref.closest.distance + c.radius), 1e-12);  // inside the solid
     return;
   }
@@ -103,7 +103,7 @@ void checkPair(const PairDistance& p, const TriangleMesh& mesh, const Isometry3d
   EXPECT_GE(p.distance, truth - 1e-12);  // GJK's answer is the distance of two real points
   // Witnesses: a on the mesh surface, b on the capsule surface, b − a = distance · normal.
   const Vector3d pa_local = pose.inverse() * p.point_a;
-  EXPECT_LE(volumes::closestPointMesh(pa_local, mesh).closest.distance, 1e-7);
+  EXPECT_LE(volume::closestPointMesh(pa_local, mesh).closest.distance, 1e-7);
   EXPECT_NEAR((p.point_b - c.segment().at(closestParameter(c.segment(), p.point_b))).norm(), c.radius, 1e-7);
   EXPECT_NEAR((p.point_b - p.point_a).norm(), p.distance, 1e-7);
   EXPECT_LE((p.point_b - p.point_a - p.distance * p.normal).norm(), 1e-7);
@@ -138,7 +138,7 @@ TEST(FclMeshBackend, BoxAgainstCapsulesMatchesBruteForce) {
 TEST(FclMeshBackend, Pa10LinksAgainstCapsulesMatchBruteForce) {
   std::mt19937 rng(11);
   DistanceResult r;
-  for (const volumes::Pa10Link& link : volumes::kPa10Links) {
+  for (const volume::Pa10Link& link : volume::kPa10Links) {
     SCOPED_TRACE(std::string(link.mesh));
     auto mesh = std::make_shared<const TriangleMesh>(io::readMesh(kStl + std::string(link.mesh)));
     Scene s = oneMeshOneCapsule(mesh);
@@ -222,7 +222,7 @@ TEST(FclMeshBackend, MeshPairsMatchBruteForce) {
 TEST(FclMeshBackend, EveryRequestTypeEqualsAllPairsByBruteForce) {
   std::vector<std::string> links;
   std::vector<std::shared_ptr<const TriangleMesh>> meshes;
-  for (const volumes::Pa10Link& l : volumes::kPa10Links) {
+  for (const volume::Pa10Link& l : volume::kPa10Links) {
     links.emplace_back(l.bone);
     meshes.push_back(std::make_shared<const TriangleMesh>(io::readMesh(kStl + std::string(l.mesh))));
   }

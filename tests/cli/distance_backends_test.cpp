@@ -89,7 +89,7 @@ TEST_F(DistanceCli, BulletIsConservativeWithinTheCovering) {
   for (std::size_t i = 0; i < d.size(); ++i) {
     const auto& [a, b] = pairs_[i];
     const double exact = signedDistance(a, b).distance;
-    const double excess = volumes::coveringExcess(a.length(), a.radius, 4) + volumes::coveringExcess(b.length(), b.radius, 4);
+    const double excess = volume::coveringExcess(a.length(), a.radius, 4) + volume::coveringExcess(b.length(), b.radius, 4);
     EXPECT_LE(d[i], std::max(exact, 0.0) + 1e-12) << "row " << i;
     EXPECT_GE(d[i], exact - excess - 1e-12) << "row " << i;
     below += d[i] < exact - 1e-9;

@@ -80,8 +80,8 @@ void expectHoldsEveryVertex(const nlohmann::json& link) {
     const std::string text = g;
     const std::string path = text.substr(0, text.find(' '));
     if (!fs::exists(path)) continue;  // a primitive
-    const auto vertices = volumes::uniqueVertices(io::readMesh(path));
-    EXPECT_LE(volumes::farthestFromSegment(vertices, capsule), capsule.radius) << link["link"] << " " << path;
+    const auto vertices = volume::uniqueVertices(io::readMesh(path));
+    EXPECT_LE(volume::farthestFromSegment(vertices, capsule), capsule.radius) << link["link"] << " " << path;
   }
 }
 
@@ -194,12 +194,12 @@ TEST_F(FitCli, TwoCapsulesPerLinkWhereTheyPay) {
   ASSERT_TRUE(j["links"][0].contains("second_capsule"));
   ASSERT_TRUE(j["links"][0].contains("cut"));
   // Every vertex lies in one of the two (the written, rounded capsules).
-  const auto vertices = volumes::uniqueVertices(io::readMesh((dir_ / "arm.stl").string()));
+  const auto vertices = volume::uniqueVertices(io::readMesh((dir_ / "arm.stl").string()));
   const Capsule a{s.bones()[0].start, s.bones()[0].end, s.bones()[0].surface_radius};
   const Capsule b{s.bones()[1].start, s.bones()[1].end, s.bones()[1].surface_radius};
   for (const Eigen::Vector3d& v : vertices)
-    EXPECT_TRUE(volumes::farthestFromSegment(std::span(&v, 1), a) <= a.radius ||
-                volumes::farthestFromSegment(std::span(&v, 1), b) <= b.radius)
+    EXPECT_TRUE(volume::farthestFromSegment(std::span(&v, 1), a) <= a.radius ||
+                volume::farthestFromSegment(std::span(&v, 1), b) <= b.radius)
         << v.transpose();
   // The union is much smaller than the one capsule.
   r = run(base + " --json '" + (dir_ / "l1.json").string() + "'");

@@ -93,8 +93,8 @@ TEST(BoneMeshes, Pa10NamesItsLinkMeshes) {
   const std::string dir = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl";
   const Skeleton pa10 = readModelYaml(model);
   const auto meshes = loadBoneMeshes(pa10, model, dir);
-  ASSERT_EQ(meshes.size(), volumes::kPa10Links.size());
-  for (const volumes::Pa10Link& l : volumes::kPa10Links) {
+  ASSERT_EQ(meshes.size(), volume::kPa10Links.size());
+  for (const volume::Pa10Link& l : volume::kPa10Links) {
     const int b = pa10.findBone(l.bone);
     ASSERT_GE(b, 0) << l.bone;
     EXPECT_EQ(pa10.bones()[static_cast<std::size_t>(b)].mesh, l.mesh);

@@ -128,19 +128,19 @@ TEST(Urdf, PandaCapsulesFittedToTheCollisionMeshes) {
     ASSERT_FALSE(fit.geometry.empty());
     for (const std::string& g : fit.geometry) {
       if (g.find(".stl") == std::string::npos) continue;  // the fingers' boxes
-      const auto vertices = volumes::uniqueVertices(readMesh(g));
-      EXPECT_LE(volumes::farthestFromSegment(vertices, c), c.radius) << b.name;
+      const auto vertices = volume::uniqueVertices(readMesh(g));
+      EXPECT_LE(volume::farthestFromSegment(vertices, c), c.radius) << b.name;
     }
-    EXPECT_LE(volumes::farthestFromSegment(fit.balls, c), c.radius) << b.name;
+    EXPECT_LE(volume::farthestFromSegment(fit.balls, c), c.radius) << b.name;
     const Bone& o = old.bones()[k];
     const Capsule oc{o.start, o.end, o.surface_radius};
-    EXPECT_LE(volume(c), volume(oc) * (1 + 1e-9)) << b.name;
-    fitted_total += volume(c);
-    bound_total += volume(oc);
+    EXPECT_LE(volumeOf(c), volumeOf(oc) * (1 + 1e-9)) << b.name;
+    fitted_total += volumeOf(c);
+    bound_total += volumeOf(oc);
   }
   const auto vol = [](const Skeleton& k, const char* name) {
     const Bone& b = k.bones()[static_cast<std::size_t>(k.findBone(name))];
-    return volume(Capsule{b.start, b.end, b.surface_radius});
+    return volumeOf(Capsule{b.start, b.end, b.surface_radius});
   };
   EXPECT_NEAR(old.bones()[static_cast<std::size_t>(old.findBone("panda_link1"))].surface_radius, 0.1998, 1e-4);
   EXPECT_LT(vol(s, "panda_link1"), 0.2 * vol(old, "panda_link1"));
@@ -240,7 +240,7 @@ TEST(Urdf, CapsulesOfPrimitiveGeometry) {
     for (const double z : {0.0, 0.2}) {
       const double a = 2 * std::numbers::pi * i / 360;
       const Eigen::Vector3d p(0.115 * std::cos(a), 0.115 * std::sin(a), z);
-      EXPECT_LE(volumes::farthestFromSegment(std::vector<Eigen::Vector3d>{p}, bc), bc.radius);
+      EXPECT_LE(volume::farthestFromSegment(std::vector<Eigen::Vector3d>{p}, bc), bc.radius);
     }
   // The bone-bound capsules as before (UrdfOptions::bone_bound): on the segment to the child.
   UrdfOptions bound = quietOptions();
@@ -252,7 +252,7 @@ TEST(Urdf, CapsulesOfPrimitiveGeometry) {
   EXPECT_DOUBLE_EQ(radius("S1"), 0.1);
   EXPECT_NEAR(radius("S2"), std::hypot(0.05, 0.1), 1e-15);
   EXPECT_NEAR(radius("S3"), 0.05, 1e-15);
-  EXPECT_LE(volume(bc), volume(Capsule{Eigen::Vector3d::Zero(), b.bones()[0].end, radius("base")}) * (1 + 1e-9));
+  EXPECT_LE(volumeOf(bc), volumeOf(Capsule{Eigen::Vector3d::Zero(), b.bones()[0].end, radius("base")}) * (1 + 1e-9));
   // The same through loadSkeleton.
   EXPECT_EQ(loadSkeleton(kPa10Like, quietLoad()).nodes().size(), 8u);
 }

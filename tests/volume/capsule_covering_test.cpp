@@ -10,7 +10,7 @@
 
 #include "hriprox/volume/sphere_covering.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Eigen::Vector3d;
@@ -88,4 +88,4 @@ TEST(SphereCovering, KnownValues) {
 }
 
 }  // namespace
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -55,7 +55,7 @@ Vector3d axisOf(const Capsule& c) { return (c.b - c.a).normalized(); }
 
 TEST(MinimumCapsule, BallIsItself) {
   const Sphere ball{Vector3d(0.1, -0.2, 0.3), 0.07};
-  const Capsule c = volumes::fitMinimumCapsule(std::vector<Sphere>{ball});
+  const Capsule c = volume::fitMinimumCapsule(std::vector<Sphere>{ball});
   EXPECT_LT(c.length(), 1e-9);
   EXPECT_NEAR(c.radius, 0.07, 1e-12);
   EXPECT_LT((c.a - ball.center).norm(), 1e-9);
@@ -71,19 +71,19 @@ TEST(MinimumCapsule, PointsOnASphereGiveTheSphere) {
     const double z = 1.0 - (i + 0.5) / 1000.0, rho = std::sqrt(1.0 - z * z);
     p.push_back(pose * (0.2 * Vector3d(rho * std::cos(golden * i), rho * std::sin(golden * i), z)));
   }
-  const Capsule c = volumes::fitMinimumCapsule(p);
+  const Capsule c = volume::fitMinimumCapsule(p);
   const double sphere = 4.0 / 3.0 * kPi * 0.008;
-  EXPECT_LE(volume(c), sphere * (1.0 + 1e-9));
-  EXPECT_GE(volume(c), 0.99 * sphere);
-  EXPECT_LE(volumes::farthestFromSegment(p, c), c.radius);
+  EXPECT_LE(volumeOf(c), sphere * (1.0 + 1e-9));
+  EXPECT_GE(volumeOf(c), 0.99 * sphere);
+  EXPECT_LE(volume::farthestFromSegment(p, c), c.radius);
 }
 
 TEST(MinimumCapsule, CapsuleEndSpheresGiveTheCapsule) {
   const Eigen::Isometry3d pose = randomPose(5);
   const Vector3d a = pose * Vector3d(0, 0, -0.15), b = pose * Vector3d(0, 0, 0.15);
-  const Capsule c = volumes::fitMinimumCapsule(std::vector<Sphere>{{a, 0.04}, {b, 0.04}});
+  const Capsule c = volume::fitMinimumCapsule(std::vector<Sphere>{{a, 0.04}, {b, 0.04}});
   const Capsule truth{a, b, 0.04};
-  EXPECT_NEAR(volume(c), volume(truth), 1e-9 * volume(truth));
+  EXPECT_NEAR(volumeOf(c), volumeOf(truth), 1e-9 * volumeOf(truth));
   EXPECT_NEAR(c.radius, 0.04, 1e-9);
   EXPECT_GT(std::fabs(axisOf(c).dot((b - a).normalized())), 1.0 - 1e-9);
 }
@@ -100,14 +100,14 @@ TEST(MinimumCapsule, LongCylinderAlongItsAxis) {
       const double t = 2.0 * kPi * i / 90;
       for (const double z : {-0.5 * L, 0.5 * L}) p.push_back(pose * Vector3d(a * std::cos(t), a * std::sin(t), z));
     }
-    const Capsule c = volumes::fitMinimumCapsule(p);
+    const Capsule c = volume::fitMinimumCapsule(p);
     const double expected = axisCapsuleVolume(a, L);
     std::printf("cylinder a %.3f L %.3f: fit %.9e m^3, closed form %.9e (rel %.1e), axis off by %.1e rad\n", a, L,
-                volume(c), expected, volume(c) / expected - 1.0,
+                volumeOf(c), expected, volumeOf(c) / expected - 1.0,
                 std::acos(std::min(1.0, std::fabs(axisOf(c).dot(pose.linear().col(2))))));
-    EXPECT_NEAR(volume(c), expected, 1e-4 * expected);
+    EXPECT_NEAR(volumeOf(c), expected, 1e-4 * expected);
     EXPECT_GT(std::fabs(axisOf(c).dot(pose.linear().col(2))), std::cos(1e-3));
-    EXPECT_LE(volumes::farthestFromSegment(p, c), c.radius);
+    EXPECT_LE(volume::farthestFromSegment(p, c), c.radius);
   }
 }
 
@@ -118,13 +118,13 @@ TEST(MinimumCapsule, LongBoxAlongItsLongAxis) {
     std::vector<Vector3d> corners;
     for (int i = 0; i < 8; ++i)
       corners.push_back(pose * Vector3d(i & 1 ? half.x() : -half.x(), i & 2 ? half.y() : -half.y(), i & 4 ? half.z() : -half.z()));
-    const Capsule c = volumes::fitMinimumCapsule(corners);
+    const Capsule c = volume::fitMinimumCapsule(corners);
     const double expected = axisCapsuleVolume(std::hypot(half.x(), half.y()), 2.0 * half.z());
     std::printf("box %.2f x %.2f x %.2f: fit %.9e m^3, closed form %.9e (rel %.1e)\n", 2 * half.x(), 2 * half.y(),
-                2 * half.z(), volume(c), expected, volume(c) / expected - 1.0);
-    EXPECT_NEAR(volume(c), expected, 1e-6 * expected);
+                2 * half.z(), volumeOf(c), expected, volumeOf(c) / expected - 1.0);
+    EXPECT_NEAR(volumeOf(c), expected, 1e-6 * expected);
     EXPECT_GT(std::fabs(axisOf(c).dot(pose.linear().col(2))), std::cos(1e-3));
-    EXPECT_LE(volumes::farthestFromSegment(corners, c), c.radius);
+    EXPECT_LE(volume::farthestFromSegment(corners, c), c.radius);
   }
 }
 
@@ -138,20 +138,20 @@ TEST(MinimumCapsule, ContainsEveryBallAndMatchesADenseDirectionSearch) {
     std::vector<Sphere> balls;
     for (int i = 0; i < 60; ++i)
       balls.push_back({pose * Vector3d(0.05 * u(rng), 0.08 * u(rng), 0.2 * u(rng)), trial == 2 ? r(rng) : 0.0});
-    const Capsule fit = volumes::fitMinimumCapsule(balls);
-    const Capsule dense = volumes::denseDirectionSearch(balls, 5000, 16);
-    std::printf("cloud %d: fit %.6e m^3, dense search %.6e, gap %+.3f %%\n", trial, volume(fit), volume(dense),
-                100.0 * (volume(fit) / volume(dense) - 1.0));
-    EXPECT_LE(volumes::farthestFromSegment(balls, fit), fit.radius);
-    EXPECT_LE(volumes::farthestFromSegment(balls, dense), dense.radius);
-    EXPECT_LE(volume(fit), 1.01 * volume(dense));
+    const Capsule fit = volume::fitMinimumCapsule(balls);
+    const Capsule dense = volume::denseDirectionSearch(balls, 5000, 16);
+    std::printf("cloud %d: fit %.6e m^3, dense search %.6e, gap %+.3f %%\n", trial, volumeOf(fit), volumeOf(dense),
+                100.0 * (volumeOf(fit) / volumeOf(dense) - 1.0));
+    EXPECT_LE(volume::farthestFromSegment(balls, fit), fit.radius);
+    EXPECT_LE(volume::farthestFromSegment(balls, dense), dense.radius);
+    EXPECT_LE(volumeOf(fit), 1.01 * volumeOf(dense));
   }
 }
 
 TEST(MinimumCapsule, RefusesBadInput) {
-  EXPECT_THROW(volumes::fitMinimumCapsule(std::vector<Vector3d>{}), InputError);
-  EXPECT_THROW(volumes::fitMinimumCapsule(std::vector<Vector3d>{Vector3d(NAN, 0, 0)}), InputError);
-  EXPECT_THROW(volumes::fitMinimumCapsule(std::vector<Sphere>{{Vector3d::Zero(), -1.0}}), InputError);
+  EXPECT_THROW(volume::fitMinimumCapsule(std::vector<Vector3d>{}), InputError);
+  EXPECT_THROW(volume::fitMinimumCapsule(std::vector<Vector3d>{Vector3d(NAN, 0, 0)}), InputError);
+  EXPECT_THROW(volume::fitMinimumCapsule(std::vector<Sphere>{{Vector3d::Zero(), -1.0}}), InputError);
 }
 
 }  // namespace

@@ -12,20 +12,20 @@
 
 namespace hriprox::testing {
 
-inline void append(volumes::TriangleMesh& to, const volumes::TriangleMesh& from) {
+inline void append(volume::TriangleMesh& to, const volume::TriangleMesh& from) {
   const int base = static_cast<int>(to.vertices.size());
   to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
   for (const auto& t : from.triangles) to.triangles.push_back({t[0] + base, t[1] + base, t[2] + base});
 }
 
-inline volumes::TriangleMesh transformed(volumes::TriangleMesh m, const Eigen::Isometry3d& pose) {
+inline volume::TriangleMesh transformed(volume::TriangleMesh m, const Eigen::Isometry3d& pose) {
   for (auto& v : m.vertices) v = pose * v;
   return m;
 }
 
 // Axis-aligned box [lo, hi].
-inline volumes::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
-  volumes::TriangleMesh m;
+inline volume::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3d& hi) {
+  volume::TriangleMesh m;
   for (int i = 0; i < 8; ++i)
     m.vertices.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
   // Faces as quads (counter-clockwise from outside), split in two.
@@ -38,8 +38,8 @@ inline volumes::TriangleMesh box(const Eigen::Vector3d& lo, const Eigen::Vector3
 }
 
 // Regular n-gon prism of circumradius r from z = 0 to z = h (a tessellated cylinder).
-inline volumes::TriangleMesh prism(int n, double r, double h) {
-  volumes::TriangleMesh m;
+inline volume::TriangleMesh prism(int n, double r, double h) {
+  volume::TriangleMesh m;
   for (int k = 0; k < n; ++k) {
     const double a = 2.0 * std::numbers::pi * k / n;
     m.vertices.emplace_back(r * std::cos(a), r * std::sin(a), 0.0);
@@ -59,9 +59,9 @@ inline volumes::TriangleMesh prism(int n, double r, double h) {
 }
 
 // Icosahedron subdivided `levels` times, vertices pushed onto the sphere of radius r.
-inline volumes::TriangleMesh icosphere(int levels, double r) {
+inline volume::TriangleMesh icosphere(int levels, double r) {
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  volumes::TriangleMesh m;
+  volume::TriangleMesh m;
   m.vertices = {{-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0}, {0, -1, t}, {0, 1, t},
                 {0, -1, -t}, {0, 1, -t}, {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
   m.triangles = {{0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11}, {1, 5, 9}, {5, 11, 4},

@@ -28,7 +28,7 @@
 #include "support/data_files.hpp"
 #include "volume/mesh_builders.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Eigen::Vector3d;
@@ -258,4 +258,4 @@ TEST(MeshSphereSet, BulletOnShippedModelsIsConservativeAgainstTheSurface) {
 }
 
 }  // namespace
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

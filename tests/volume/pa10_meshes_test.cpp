@@ -51,16 +51,16 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
   const std::map<std::string, Eigen::Vector3d> bone_end = {
       {"base", {0, 0, 0.2}}, {"S1", {0, 0, 0.115}}, {"S2", {0, 0, 0.28}}, {"S3", {0, 0, 0.17}},
       {"E1", {0, 0, 0.25}},  {"E2", {-0.0025, 0, 0.25}}, {"W1", {0, 0, 0.08}}, {"W2", {0, 0, 0.16}}};
-  volumes::LinkVolumeOptions options;
+  volume::LinkVolumeOptions options;
   options.sphere_counts = {3};
   options.sphere_union_columns = 128;
-  for (const auto& link : volumes::kPa10Links) {
+  for (const auto& link : volume::kPa10Links) {
     SCOPED_TRACE(std::string(link.table_name));
     const auto mesh = io::readMesh(data + "/pa10-derived/choreonoid_stl/" + std::string(link.mesh));
-    EXPECT_EQ(volumes::badEdgeCount(mesh), 0u);
+    EXPECT_EQ(volume::badEdgeCount(mesh), 0u);
     const std::string stem(link.mesh.substr(0, link.mesh.find('.')));
     const Tabulated& t = table.at(stem);
-    const auto fit = volumes::analyseLink(mesh, Segment{Eigen::Vector3d::Zero(), bone_end.at(std::string(link.bone))}, options);
+    const auto fit = volume::analyseLink(mesh, Segment{Eigen::Vector3d::Zero(), bone_end.at(std::string(link.bone))}, options);
     EXPECT_NEAR(fit.real.signed_sum * 1e6, t.sum_cm3, 0.1);
     // The table's union came from a 120×120 rasterisation (≈ 0.3 %).
     EXPECT_NEAR(fit.real.volume * 1e6, t.union_cm3, 0.005 * t.union_cm3);
@@ -68,9 +68,9 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
     EXPECT_LE(fit.real.volume, fit.real.signed_sum + 1e-12);
     EXPECT_EQ(fit.real.unbalanced_columns, 0u);
     EXPECT_NEAR(fit.sphere.radius, t.sphere_r, 1e-4);
-    const auto points = volumes::uniqueVertices(mesh);
-    for (const Capsule& c : {fit.ssl, fit.ssl_free}) EXPECT_LE(volumes::farthestFromSegment(points, c), c.radius);
-    EXPECT_LE(volume(fit.ssl_free), volume(fit.ssl) * (1 + 1e-12));
+    const auto points = volume::uniqueVertices(mesh);
+    for (const Capsule& c : {fit.ssl, fit.ssl_free}) EXPECT_LE(volume::farthestFromSegment(points, c), c.radius);
+    EXPECT_LE(volumeOf(fit.ssl_free), volumeOf(fit.ssl) * (1 + 1e-12));
     // The on-axis SSL's segment lies on the bone line (x = y = 0 except E2's slanted bone).
     const Eigen::Vector3d d = bone_end.at(std::string(link.bone)).normalized();
     EXPECT_LT((fit.ssl.a - fit.ssl.a.dot(d) * d).norm(), 1e-12);
@@ -82,7 +82,7 @@ TEST(Pa10Meshes, UnionVolumesMatchTheTableAndShapesHoldEveryVertex) {
       EXPECT_TRUE(covered);
     }
     // Each representation holds the mesh, so none is smaller than the real volume.
-    EXPECT_GT(volume(fit.ssl), fit.real.volume);
+    EXPECT_GT(volumeOf(fit.ssl), fit.real.volume);
     EXPECT_GT(fit.coverings.at(0).volume.upper, fit.real.volume);
   }
 }
@@ -97,30 +97,30 @@ TEST(Pa10Meshes, ShippedBonesAreFittedCapsulesHoldingEveryVertex) {
   const Skeleton robot = io::readModelYaml(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml");
   const std::string dir = derived + "/choreonoid_stl/";
   double total = 0;
-  for (const auto& link : volumes::kPa10Links) {
+  for (const auto& link : volume::kPa10Links) {
     SCOPED_TRACE(std::string(link.table_name));
     const int k = robot.findBone(link.bone);
     ASSERT_GE(k, 0);
     const Bone& b = robot.bones()[static_cast<std::size_t>(k)];
     const Capsule c{b.start, b.end, b.surface_radius};
-    std::vector<Eigen::Vector3d> points = volumes::uniqueVertices(io::readMesh(dir + std::string(link.mesh)));
+    std::vector<Eigen::Vector3d> points = volume::uniqueVertices(io::readMesh(dir + std::string(link.mesh)));
     const std::size_t own = points.size();
-    for (const auto& part : volumes::kPa10MovingParts) {
+    for (const auto& part : volume::kPa10MovingParts) {
       if (part.bone != link.bone) continue;
       const Eigen::Vector3d axis(part.axis[0], part.axis[1], part.axis[2]);
-      for (const Eigen::Vector3d& v : volumes::uniqueVertices(io::readMesh(dir + std::string(part.mesh))))
+      for (const Eigen::Vector3d& v : volume::uniqueVertices(io::readMesh(dir + std::string(part.mesh))))
         for (const double q : {part.lower, 0.0, part.upper}) points.push_back(v + q * axis);
     }
-    EXPECT_LE(volumes::farthestFromSegment(points, c), c.radius);
-    const std::vector<Sphere> balls = volumes::asBalls(points);
-    const Capsule dense = volumes::denseDirectionSearch(balls, 2000, 8);
-    const double sphere = volume(volumes::minimalEnclosingSphere(points));
+    EXPECT_LE(volume::farthestFromSegment(points, c), c.radius);
+    const std::vector<Sphere> balls = volume::asBalls(points);
+    const Capsule dense = volume::denseDirectionSearch(balls, 2000, 8);
+    const double sphere = volumeOf(volume::minimalEnclosingSphere(points));
     std::printf("%-4s %zu+%zu vertices: fitted %8.1f cm^3, dense search %8.1f cm^3 (%+.2f %%), enclosing sphere %8.1f cm^3\n",
-                std::string(link.table_name).c_str(), own, points.size() - own, volume(c) * 1e6, volume(dense) * 1e6,
-                100.0 * (volume(c) / volume(dense) - 1.0), sphere * 1e6);
-    EXPECT_LE(volume(c), 1.01 * volume(dense));
-    EXPECT_LT(volume(c), sphere);
-    if (link.paper) total += volume(c);
+                std::string(link.table_name).c_str(), own, points.size() - own, volumeOf(c) * 1e6, volumeOf(dense) * 1e6,
+                100.0 * (volumeOf(c) / volumeOf(dense) - 1.0), sphere * 1e6);
+    EXPECT_LE(volumeOf(c), 1.01 * volumeOf(dense));
+    EXPECT_LT(volumeOf(c), sphere);
+    if (link.paper) total += volumeOf(c);
   }
   // Base…W1 as shipped (rounded ends, radius rounded up): the figure the README states.
   std::printf("Base..W1: fitted %.0f cm^3\n", total * 1e6);

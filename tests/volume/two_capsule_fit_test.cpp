@@ -21,7 +21,7 @@
 #include "support/data_files.hpp"
 #include "volume/mesh_builders.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
@@ -36,26 +36,26 @@ bool inUnion(const Eigen::Vector3d& p, const TwoCapsuleFit& f) {
 
 TEST(CapsuleUnionVolume, ClosedForms) {
   const Capsule tilted{{0.1, -0.2, 0.3}, {0.5, 0.1, 0.1}, 0.07};
-  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted}), volume(tilted), 1e-4 * volume(tilted));
+  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted}), volumeOf(tilted), 1e-4 * volumeOf(tilted));
   // Apart: the sum. The same capsule twice: once.
   const Capsule apart{{2, 2, 2}, {2, 2.3, 2}, 0.05};
-  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted, apart}), volume(tilted) + volume(apart), 2e-3 * volume(tilted));  // coarse: the grid spans both
-  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted, tilted}), volume(tilted), 1e-4 * volume(tilted));
+  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted, apart}), volumeOf(tilted) + volumeOf(apart), 2e-3 * volumeOf(tilted));  // coarse: the grid spans both
+  EXPECT_NEAR(capsuleUnionVolume(std::array{tilted, tilted}), volumeOf(tilted), 1e-4 * volumeOf(tilted));
   // Collinear and sharing an end ball: one capsule of the joint length.
   const Capsule first{{0, 0, 0}, {0.2, 0.1, 0.05}, 0.06}, second{first.b, {0.5, 0.25, 0.125}, 0.06};
   const Capsule joint{first.a, second.b, 0.06};
-  EXPECT_NEAR(capsuleUnionVolume(std::array{first, second}), volume(joint), 1e-4 * volume(joint));
+  EXPECT_NEAR(capsuleUnionVolume(std::array{first, second}), volumeOf(joint), 1e-4 * volumeOf(joint));
   // Vertical and horizontal axes (the chord's special cases) and a ball.
   const Capsule vertical{{0, 0, 0}, {0, 0, 0.4}, 0.1}, horizontal{{0, 0, 0}, {0.4, 0, 0}, 0.1};
-  EXPECT_NEAR(capsuleUnionVolume(std::array{vertical}), volume(vertical), 1e-4 * volume(vertical));
-  EXPECT_NEAR(capsuleUnionVolume(std::array{horizontal}), volume(horizontal), 3e-4 * volume(horizontal));
+  EXPECT_NEAR(capsuleUnionVolume(std::array{vertical}), volumeOf(vertical), 1e-4 * volumeOf(vertical));
+  EXPECT_NEAR(capsuleUnionVolume(std::array{horizontal}), volumeOf(horizontal), 3e-4 * volumeOf(horizontal));
   const Capsule ball{{1, 1, 1}, {1, 1, 1}, 0.2};
   EXPECT_NEAR(capsuleUnionVolume(std::array{ball}), 4.0 / 3.0 * kPi * 0.008, 1e-4 * 4.0 / 3.0 * kPi * 0.008);
   // Crossing at right angles through both centres: less than the sum, more than either.
   const Capsule x{{-0.3, 0, 0}, {0.3, 0, 0}, 0.05}, y{{0, -0.3, 0}, {0, 0.3, 0}, 0.05};
   const double cross = capsuleUnionVolume(std::array{x, y});
-  EXPECT_LT(cross, 2 * volume(x));
-  EXPECT_GT(cross, volume(x));
+  EXPECT_LT(cross, 2 * volumeOf(x));
+  EXPECT_GT(cross, volumeOf(x));
   EXPECT_TRUE(capsuleUnionVolume(std::span<const Capsule>{}) == 0.0);
   EXPECT_THROW(capsuleUnionVolume(std::array{tilted}, 0), InputError);
   EXPECT_THROW(capsuleUnionVolume(std::array{Capsule{{NAN, 0, 0}, {0, 0, 0}, 0.1}}), InputError);
@@ -111,8 +111,8 @@ TEST(TwoCapsuleFit, LShapedSolidIsHeldByTwoCapsulesAtAFractionOfOne) {
   append(l, box({0, 0, 0}, {0.1, 0.6, 0.1}));
   const Capsule one = fitMinimumCapsule(std::span<const Eigen::Vector3d>(l.vertices));
   const TwoCapsuleFit two = fitTwoCapsules(l, one.b - one.a);
-  std::printf("L: one capsule %.1f cm3, two %.1f cm3\n", volume(one) * 1e6, two.union_volume * 1e6);
-  EXPECT_LT(two.union_volume, 0.5 * volume(one));
+  std::printf("L: one capsule %.1f cm3, two %.1f cm3\n", volumeOf(one) * 1e6, two.union_volume * 1e6);
+  EXPECT_LT(two.union_volume, 0.5 * volumeOf(one));
   expectHoldsMesh(l, two, 200);
   EXPECT_THROW(fitTwoCapsules(l, Eigen::Vector3d(NAN, 0, 0)), InputError);
   TwoCapsuleFitOptions bad;
@@ -128,9 +128,9 @@ TEST(TwoCapsuleFit, Pa10LinksAreHeldAndNoCapsuleGrows) {
     const TriangleMesh mesh = io::readMesh(meshes + "/" + std::string(link.mesh));
     const Capsule one = fitMinimumCapsule(std::span<const Eigen::Vector3d>(mesh.vertices));
     const TwoCapsuleFit two = fitTwoCapsules(mesh, one.b - one.a);
-    std::printf("%s: one %.0f cm3, two %.0f cm3\n", std::string(link.table_name).c_str(), volume(one) * 1e6,
+    std::printf("%s: one %.0f cm3, two %.0f cm3\n", std::string(link.table_name).c_str(), volumeOf(one) * 1e6,
                 two.union_volume * 1e6);
-    EXPECT_LT(two.union_volume, 0.8 * volume(one));
+    EXPECT_LT(two.union_volume, 0.8 * volumeOf(one));
     expectHoldsMesh(mesh, two, 100);
   }
 }
@@ -156,4 +156,4 @@ TEST(TwoCapsuleFit, ShippedTwoCapsuleModelHoldsEveryLinkMesh) {
 }
 
 }  // namespace
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

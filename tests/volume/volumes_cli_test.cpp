@@ -56,11 +56,11 @@ TEST(VolumesCli, JsonShapesHoldEveryVertex) {
                                    l.at("mesh").get<std::string>());
     const Capsule ssl{vec(l["ssl"]["a"]), vec(l["ssl"]["b"]), l["ssl"]["r"].get<double>()};
     const Sphere sphere{vec(l["sphere"]["c"]), l["sphere"]["r"].get<double>()};
-    const auto points = volumes::uniqueVertices(mesh);
-    EXPECT_LE(volumes::farthestFromSegment(points, ssl), ssl.radius);
+    const auto points = volume::uniqueVertices(mesh);
+    EXPECT_LE(volume::farthestFromSegment(points, ssl), ssl.radius);
     for (const auto& p : points) EXPECT_LE((p - sphere.center).norm(), sphere.radius);
-    EXPECT_NEAR(l.at("ssl_cm3").get<double>(), volume(ssl) * 1e6, 1e-6);
-    EXPECT_NEAR(l.at("sphere_cm3").get<double>(), volume(sphere) * 1e6, 1e-6);
+    EXPECT_NEAR(l.at("ssl_cm3").get<double>(), volumeOf(ssl) * 1e6, 1e-6);
+    EXPECT_NEAR(l.at("sphere_cm3").get<double>(), volumeOf(sphere) * 1e6, 1e-6);
     const double ssl_cm3 = l["ssl_cm3"].get<double>(), sph = l["sphere_cm3"].get<double>();
     EXPECT_NEAR(l.at("ratio_pct").get<double>(), 100.0 * (sph - ssl_cm3) / sph, 1e-9);
     EXPECT_LE(l.at("real_cm3").get<double>(), l.at("real_sum_cm3").get<double>() + 1e-9);
@@ -69,11 +69,11 @@ TEST(VolumesCli, JsonShapesHoldEveryVertex) {
     // links of Table 1 it is below the enclosing sphere and at most the bone-bound SSL (+ the
     // fitted model's 1e-5 m rounding).
     const Capsule fitted{vec(l["ssl_fitted"]["a"]), vec(l["ssl_fitted"]["b"]), l["ssl_fitted"]["r"].get<double>()};
-    EXPECT_LE(volumes::farthestFromSegment(points, fitted), fitted.radius);
-    EXPECT_NEAR(l.at("ssl_fitted_cm3").get<double>(), volume(fitted) * 1e6, 1e-6);
+    EXPECT_LE(volume::farthestFromSegment(points, fitted), fitted.radius);
+    EXPECT_NEAR(l.at("ssl_fitted_cm3").get<double>(), volumeOf(fitted) * 1e6, 1e-6);
     if (names[i] != "W2") {  // W2's bone also holds the fingers
-      EXPECT_LT(volume(fitted) * 1e6, sph);
-      EXPECT_LE(volume(fitted) * 1e6, ssl_cm3 * 1.001);
+      EXPECT_LT(volumeOf(fitted) * 1e6, sph);
+      EXPECT_LE(volumeOf(fitted) * 1e6, ssl_cm3 * 1.001);
     }
   }
 }

@@ -134,7 +134,7 @@ void runCompare(const CompareArgs& args) {
     const std::vector<RobotLinkReport> reports = analysePa10(vo);
     for (const RobotLinkReport& r : reports) {
       real += r.fit.real.volume;
-      capsules += volume(r.model_capsule);
+      capsules += volumeOf(r.model_capsule);
       for (const auto& [n, v] : r.sphere_sets) sets[n] += v.volume;
     }
     for (const char* n : {"analytic", "fcl", "fcl_broadphase"}) waste[n] = cm3(capsules - real);
@@ -151,7 +151,7 @@ void runCompare(const CompareArgs& args) {
           all = false;
           break;
         }
-        fitted += volumes::sphereUnionVolume(*s, 512).volume;
+        fitted += volume::sphereUnionVolume(*s, 512).volume;
       }
       if (all) waste[n] = cm3(fitted - real);
     }

@@ -1,5 +1,5 @@
 // `hriprox fit`: the minimum-volume capsule of each link's geometry, its axis free in the link
-// frame (volumes::fitMinimumCapsule), written as a model file whose bones carry their fit in
+// frame (volume::fitMinimumCapsule), written as a model file whose bones carry their fit in
 // comments, and optionally as JSON. SOURCE is a URDF (each link's collision geometry) or a
 // model file with --meshes DIR (one mesh per bone, as for the PA-10).
 #include <array>
@@ -37,7 +37,7 @@ struct FitArgs {
   std::string meshes;
   std::string out;
   std::string json;
-  int directions = volumes::CapsuleFitOptions{}.directions;
+  int directions = volume::CapsuleFitOptions{}.directions;
   double round = 1e-5;
   std::string name;  // the model's name (default: the source's)
   int capsules_per_link = 1;
@@ -66,8 +66,8 @@ Capsule rounded(const Capsule& c, std::span<const Sphere> balls, double step) {
   if (!(step > 0)) return c;
   const auto snap = [step](const Eigen::Vector3d& v) { return Eigen::Vector3d((v / step).array().round() * step); };
   Capsule r{snap(c.a), snap(c.b), 0.0};
-  r.radius = std::ceil(volumes::farthestFromSegment(balls, r) / step) * step;
-  while (volumes::farthestFromSegment(balls, r) > r.radius) r.radius += step;  // the ceil's own rounding
+  r.radius = std::ceil(volume::farthestFromSegment(balls, r) / step) * step;
+  while (volume::farthestFromSegment(balls, r) > r.radius) r.radius += step;  // the ceil's own rounding
   return r;
 }
 
@@ -124,36 +124,36 @@ Skeleton fitUrdf(const FitArgs& args, std::vector<Fitted>& out) {
 // --- Model file with a mesh directory -------------------------------------------------------
 
 // The mesh of a bone in DIR: a file named after the bone (any extension assimp reads), else
-// the Choreonoid PA-10 part of that bone (volumes::kPa10Links).
+// the Choreonoid PA-10 part of that bone (volume::kPa10Links).
 std::string meshOfBone(const std::string& dir, const std::string& bone) {
   if (fs::is_directory(dir))
     for (const auto& e : fs::directory_iterator(dir))
       if (e.is_regular_file() && e.path().stem() == bone) return e.path().string();
-  for (const volumes::Pa10Link& l : volumes::kPa10Links)
+  for (const volume::Pa10Link& l : volume::kPa10Links)
     if (l.bone == bone && fs::exists(fs::path(dir) / l.mesh)) return (fs::path(dir) / l.mesh).string();
   return {};
 }
 
-// --capsules-per-link 2: the link's mesh cut in two (volumes::fitTwoCapsules), each capsule
+// --capsules-per-link 2: the link's mesh cut in two (volume::fitTwoCapsules), each capsule
 // rounded against its own side; kept only where the union saves `min_gain` of the one capsule.
 // A link with parts that move on it (the fingers) keeps one capsule: the hull of their two
 // ends of travel, which a cut mesh does not describe.
 // Returns the second bone, after updating `f` and `bone` to the first capsule.
-std::optional<Bone> splitLink(const FitArgs& args, const volumes::TriangleMesh& mesh, Fitted& f, Bone& bone) {
+std::optional<Bone> splitLink(const FitArgs& args, const volume::TriangleMesh& mesh, Fitted& f, Bone& bone) {
   if (f.geometry.size() > 1) {
     std::cerr << "hriprox fit: bone '" << f.link << "': parts move on it: one capsule\n";
     return std::nullopt;
   }
-  volumes::TwoCapsuleFitOptions o;
+  volume::TwoCapsuleFitOptions o;
   o.fit.directions = args.directions;
-  const volumes::TwoCapsuleFit two = volumes::fitTwoCapsules(mesh, f.capsule.b - f.capsule.a, o);
-  const volumes::MeshCut sides = volumes::cutMesh(mesh, two.normal, two.offset);
-  const std::vector<Sphere> below = volumes::asBalls(sides.below), above = volumes::asBalls(sides.above);
+  const volume::TwoCapsuleFit two = volume::fitTwoCapsules(mesh, f.capsule.b - f.capsule.a, o);
+  const volume::MeshCut sides = volume::cutMesh(mesh, two.normal, two.offset);
+  const std::vector<Sphere> below = volume::asBalls(sides.below), above = volume::asBalls(sides.above);
   const std::array<Capsule, 2> pair{rounded(two.first, below, args.round), rounded(two.second, above, args.round)};
-  const double union_m3 = volumes::capsuleUnionVolume(pair);
-  if (union_m3 > (1.0 - args.min_gain) * volume(f.capsule)) {
+  const double union_m3 = volume::capsuleUnionVolume(pair);
+  if (union_m3 > (1.0 - args.min_gain) * volumeOf(f.capsule)) {
     std::cerr << "hriprox fit: bone '" << f.link << "': two capsules save under " << 100 * args.min_gain
-              << " % (" << volume(f.capsule) * 1e6 << " -> " << union_m3 * 1e6 << " cm3): one capsule\n";
+              << " % (" << volumeOf(f.capsule) * 1e6 << " -> " << union_m3 * 1e6 << " cm3): one capsule\n";
     return std::nullopt;
   }
   f.capsule = pair[0];
@@ -189,17 +189,17 @@ Skeleton fitModel(const FitArgs& args, std::vector<Fitted>& out) {
     }
     Fitted f;
     f.link = bone.name;
-    const volumes::TriangleMesh m = io::readMesh(mesh);
+    const volume::TriangleMesh m = io::readMesh(mesh);
     f.geometry.push_back(mesh);
-    std::vector<Eigen::Vector3d> points = volumes::uniqueVertices(m);
-    if (volumes::badEdgeCount(m) == 0) f.geometry_m3 = std::fabs(volumes::signedVolume(m));
+    std::vector<Eigen::Vector3d> points = volume::uniqueVertices(m);
+    if (volume::badEdgeCount(m) == 0) f.geometry_m3 = std::fabs(volume::signedVolume(m));
     // Parts that move on the link (the PA-10's fingers): their meshes at both ends of their
     // travel; the convex hull of the two holds every position in between.
-    for (const volumes::Pa10MovingPart& part : volumes::kPa10MovingParts) {
+    for (const volume::Pa10MovingPart& part : volume::kPa10MovingParts) {
       if (part.bone != bone.name || !fs::exists(fs::path(args.meshes) / part.mesh)) continue;
       const std::string path = (fs::path(args.meshes) / part.mesh).string();
       const Eigen::Vector3d axis(part.axis[0], part.axis[1], part.axis[2]);
-      for (const Eigen::Vector3d& v : volumes::uniqueVertices(io::readMesh(path)))
+      for (const Eigen::Vector3d& v : volume::uniqueVertices(io::readMesh(path)))
         for (const double q : {part.lower, part.upper}) points.push_back(v + q * axis);
       std::ostringstream g;
       g << path << " moving " << part.lower << " … " << part.upper << " m along (" << axis.x() << ", " << axis.y() << ", "
@@ -209,11 +209,11 @@ Skeleton fitModel(const FitArgs& args, std::vector<Fitted>& out) {
     }
     const ConvexHull hull = convexHull(points);
     f.hull_m3 = hull.volume;
-    f.balls = volumes::asBalls(points);
-    volumes::CapsuleFitOptions fit;
+    f.balls = volume::asBalls(points);
+    volume::CapsuleFitOptions fit;
     fit.directions = args.directions;
-    const std::vector<Sphere> hull_balls = volumes::asBalls(hull.vertices);
-    f.capsule = rounded(volumes::fitMinimumCapsule(std::span<const Sphere>(hull_balls), fit), f.balls, args.round);
+    const std::vector<Sphere> hull_balls = volume::asBalls(hull.vertices);
+    f.capsule = rounded(volume::fitMinimumCapsule(std::span<const Sphere>(hull_balls), fit), f.balls, args.round);
     Bone b = bone;
     b.start = f.capsule.a;
     b.end = f.capsule.b;
@@ -231,7 +231,7 @@ std::string comment(const Fitted& f) {
   std::ostringstream c;
   c.setf(std::ios::fixed);
   c.precision(1);
-  const double cap = volume(f.capsule) * 1e6;
+  const double cap = volumeOf(f.capsule) * 1e6;
   c << "fitted to";
   for (const std::string& g : f.geometry) c << (&g == &f.geometry.front() ? " " : "; ") << fs::path(g.substr(0, g.find(' '))).filename().string() << (g.find(' ') != std::string::npos ? g.substr(g.find(' ')) : "");
   if (f.second) {
@@ -295,7 +295,7 @@ void runFit(const FitArgs& args) {
       j["links"].push_back({{"link", f.link},
                             {"geometry", f.geometry},
                             {"capsule", {{"a", vec(f.capsule.a)}, {"b", vec(f.capsule.b)}, {"r", f.capsule.radius}}},
-                            {"capsule_m3", f.second ? f.union_m3 : volume(f.capsule)},
+                            {"capsule_m3", f.second ? f.union_m3 : volumeOf(f.capsule)},
                             {"geometry_m3", f.geometry_m3 ? nlohmann::json(*f.geometry_m3) : nlohmann::json(nullptr)},
                             {"hull_m3", f.hull_m3}});
     for (std::size_t k = 0; k < fitted.size(); ++k)

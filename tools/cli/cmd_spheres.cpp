@@ -1,6 +1,6 @@
 // `hriprox spheres`: writes a sphere-set model file (models/spheres/*.yaml) for the Bullet
 // backend. Robot: the given total of spheres fitted to the link meshes the robot model names
-// (volumes::splitSpheresOverMeshes: every triangle held, excess bound per link), stored as
+// (volume::splitSpheresOverMeshes: every triangle held, excess bound per link), stored as
 // link_spheres in the link frames. Human: the given total split over the human's capsules (the
 // human model is capsules) for the skeleton actually replayed, each link covered by its count
 // of equal spheres on the capsule axis (hriprox/volume/sphere_covering.hpp).
@@ -37,8 +37,8 @@ struct SpheresArgs {
   std::string scenario;
   std::string reference;
   std::string out;
-  double piece_edge = volumes::MeshCoverOptions{}.piece_edge;
-  int grid_points = volumes::MeshCoverOptions{}.grid_points;
+  double piece_edge = volume::MeshCoverOptions{}.piece_edge;
+  int grid_points = volume::MeshCoverOptions{}.grid_points;
 };
 
 // A path as the file may print it: relative to the repository when inside it, else its name
@@ -72,8 +72,8 @@ std::vector<int> splitOverCapsules(const std::vector<Capsule>& caps, int total, 
   for (int given = static_cast<int>(caps.size()); given < total; ++given) {
     std::size_t worst = 0;
     for (std::size_t l = 1; l < caps.size(); ++l)
-      if (volumes::coveringExcess(caps[l].length(), caps[l].radius, k[l]) >
-          volumes::coveringExcess(caps[worst].length(), caps[worst].radius, k[worst]))
+      if (volume::coveringExcess(caps[l].length(), caps[l].radius, k[l]) >
+          volume::coveringExcess(caps[worst].length(), caps[worst].radius, k[worst]))
         worst = l;
     ++k[worst];
   }
@@ -96,7 +96,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   if (args.name.empty()) throw InputError("", 0, "--name", "the model's name");
   if (args.robot_spheres < 1) throw InputError("", 0, "--robot-spheres", "a total of robot spheres >= 1");
   if (args.human_spheres < 1) throw InputError("", 0, "--human-spheres", "a total of human spheres >= 1");
-  volumes::MeshCoverOptions cover;
+  volume::MeshCoverOptions cover;
   cover.piece_edge = args.piece_edge;
   cover.grid_points = args.grid_points;
   if (!(cover.piece_edge >= 1e-4 && cover.piece_edge <= 1.0)) throw InputError("", 0, "--piece-edge", "a piece edge in [1e-4, 1] m");
@@ -109,7 +109,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   lo.quiet = true;
   const Skeleton robot = io::loadSkeleton(robot_path, lo);
   const auto meshes = io::loadBoneMeshes(robot, robot_path, mesh_dir);
-  std::vector<const volumes::TriangleMesh*> ptrs;
+  std::vector<const volume::TriangleMesh*> ptrs;
   for (std::size_t l = 0; l < meshes.size(); ++l) {
     if (!meshes[l])
       throw InputError(robot_path, 0, "nodes/" + robot.bones()[l].name + "/bone/mesh",
@@ -148,7 +148,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   const std::vector<int> human_k = splitOverCapsules(used, args.human_spheres, "--human-spheres");
   const std::vector<int> robot_k = splitOverCapsules(robot_caps, args.robot_spheres, "--robot-spheres");
 
-  const std::vector<volumes::MeshSphereSet> sets = volumes::splitSpheresOverMeshes(ptrs, args.robot_spheres, cover);
+  const std::vector<volume::MeshSphereSet> sets = volume::splitSpheresOverMeshes(ptrs, args.robot_spheres, cover);
   // As written: coordinates to 1e-9 m, radii rounded up with 1e-9 m more (the centres move by
   // at most 0.87e-9 m), and the excess measured on the spheres the file holds.
   std::vector<std::vector<Sphere>> rounded;
@@ -157,7 +157,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     std::vector<Sphere> r;
     for (const Sphere& s : sets[l].spheres)
       r.push_back({Eigen::Vector3d((s.center * 1e9).array().round() / 1e9), std::ceil((s.radius + 1e-9) * 1e9) / 1e9});
-    excess.push_back(volumes::sphereSetExcess(r, *ptrs[l]));
+    excess.push_back(volume::sphereSetExcess(r, *ptrs[l]));
     rounded.push_back(std::move(r));
   }
 
@@ -197,8 +197,8 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     << "actors:\n";
   double worst_used = 0, worst_nominal = 0;
   for (std::size_t l = 0; l < used.size(); ++l) {
-    worst_used = std::max(worst_used, volumes::coveringExcess(used[l].length(), used[l].radius, human_k[l]));
-    worst_nominal = std::max(worst_nominal, volumes::coveringExcess(nominal[l].length(), nominal[l].radius, human_k[l]));
+    worst_used = std::max(worst_used, volume::coveringExcess(used[l].length(), used[l].radius, human_k[l]));
+    worst_nominal = std::max(worst_nominal, volume::coveringExcess(nominal[l].length(), nominal[l].radius, human_k[l]));
   }
   y << "  human:  # " << args.human_spheres << " spheres; largest excess " << mm(worst_used) << " mm (replayed lengths), "
     << mm(worst_nominal) << " mm (nominal)\n";
@@ -206,14 +206,14 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     const Capsule& u = used[l];
     const Capsule& n = nominal[l];
     y << "    " << padded(human.bones()[l].name + ":", 17) << padded(std::to_string(human_k[l]), 3) << " # L " << num(u.length(), "%.3f")
-      << " m, r " << num(u.radius, "%.4f") << " m: excess " << mm(volumes::coveringExcess(u.length(), u.radius, human_k[l]))
-      << " mm; nominal L " << num(n.length(), "%.3f") << " m: " << mm(volumes::coveringExcess(n.length(), n.radius, human_k[l]))
+      << " m, r " << num(u.radius, "%.4f") << " m: excess " << mm(volume::coveringExcess(u.length(), u.radius, human_k[l]))
+      << " mm; nominal L " << num(n.length(), "%.3f") << " m: " << mm(volume::coveringExcess(n.length(), n.radius, human_k[l]))
       << " mm\n";
   }
   double worst_mesh = 0, worst_capsule = 0;
   for (std::size_t l = 0; l < sets.size(); ++l) {
     worst_mesh = std::max(worst_mesh, excess[l]);
-    worst_capsule = std::max(worst_capsule, volumes::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l]));
+    worst_capsule = std::max(worst_capsule, volume::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l]));
   }
   y << "  robot:  # " << args.robot_spheres << " spheres covering the capsules, largest excess " << mm(worst_capsule)
     << " mm; with its meshes " << args.robot_spheres << " on the meshes (link_spheres), largest excess " << mm(worst_mesh)
@@ -223,7 +223,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
     const std::size_t k = rounded[l].size();
     y << "    " << padded(b.name + ":", 7) << padded(std::to_string(robot_k[l]), 3) << " # capsule L "
       << num(robot_caps[l].length(), "%.3f") << " m, r " << num(robot_caps[l].radius, "%.4f") << " m: excess "
-      << mm(volumes::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l])) << " mm; "
+      << mm(volume::coveringExcess(robot_caps[l].length(), robot_caps[l].radius, robot_k[l])) << " mm; "
       << fs::path(io::boneMeshPath(b, robot_path, mesh_dir)).filename().string() << ": " << k
       << (k == 1 ? " sphere" : " spheres") << ", excess " << mm(excess[l]) << " mm (g " << num(sets[l].grid_spacing * 1e3, "%.1f")
       << " mm)\n";
@@ -237,7 +237,7 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   y << "  human:\n";
   for (std::size_t l = 0; l < used.size(); ++l)
     y << "    " << human.bones()[l].name << ": {length: " << num(used[l].length(), "%.7f")
-      << ", excess: " << num(volumes::coveringExcess(used[l].length(), used[l].radius, human_k[l]), "%.7f") << "}\n";
+      << ", excess: " << num(volume::coveringExcess(used[l].length(), used[l].radius, human_k[l]), "%.7f") << "}\n";
   y << "# Robot spheres, link frame (the frame of the link's mesh), metres: [x, y, z, r].\n"
     << "link_spheres:\n";
   for (std::size_t l = 0; l < sets.size(); ++l) {
@@ -291,8 +291,8 @@ const bool registered = registerCommand(
         if (!args->meshes.empty()) c << " --meshes DIR";
         if (!args->human.empty()) c << " --human " << shown(args->human);
         if (!args->scenario.empty()) c << " --scenario " << shown(args->scenario);
-        if (args->piece_edge != volumes::MeshCoverOptions{}.piece_edge) c << " --piece-edge " << args->piece_edge;
-        if (args->grid_points != volumes::MeshCoverOptions{}.grid_points) c << " --grid-points " << args->grid_points;
+        if (args->piece_edge != volume::MeshCoverOptions{}.piece_edge) c << " --piece-edge " << args->piece_edge;
+        if (args->grid_points != volume::MeshCoverOptions{}.grid_points) c << " --grid-points " << args->grid_points;
         if (!args->reference.empty()) c << " --reference TEXT";
         runSpheres(*args, c.str());
       });

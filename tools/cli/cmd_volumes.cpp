@@ -27,7 +27,7 @@ struct VolumesArgs {
 
 nlohmann::json vec(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::json capsuleJson(const Capsule& c) {
-  return {{"a", vec(c.a)}, {"b", vec(c.b)}, {"r", c.radius}, {"cm3", cm3(volume(c))}};
+  return {{"a", vec(c.a)}, {"b", vec(c.b)}, {"r", c.radius}, {"cm3", cm3(volumeOf(c))}};
 }
 nlohmann::json sphereJson(const Sphere& s) { return {{"c", vec(s.center)}, {"r", s.radius}}; }
 
@@ -72,11 +72,11 @@ void runVolumes(const VolumesArgs& args) {
   } tot;
   for (const RobotLinkReport& r : links) {
     const auto& f = r.fit;
-    const double real = cm3(f.real.volume), ssl = cm3(volume(f.ssl)), sph = cm3(volume(f.sphere));
-    const double ssl_free = cm3(volume(f.ssl_free)), model = cm3(volume(r.model_capsule));
-    const double ssl_bone = cm3(volume(f.ssl_bone));
+    const double real = cm3(f.real.volume), ssl = cm3(volumeOf(f.ssl)), sph = cm3(volumeOf(f.sphere));
+    const double ssl_free = cm3(volumeOf(f.ssl_free)), model = cm3(volumeOf(r.model_capsule));
+    const double ssl_bone = cm3(volumeOf(f.ssl_bone));
     const bool have_fitted = !options.fitted.empty();
-    const double ssl_fitted = have_fitted ? cm3(volume(r.fitted_capsule)) : std::nan("");
+    const double ssl_fitted = have_fitted ? cm3(volumeOf(r.fitted_capsule)) : std::nan("");
     const double ratio = 100.0 * (sph - ssl) / sph;
     const auto& p = r.link.paper;
     t1 << "| " << r.link.table_name << " | " << r.link.mesh << " | " << num(real) << " | "

@@ -42,13 +42,13 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
     for (std::uint32_t l = 0; l < bone_names.size(); ++l) counts[name].push_back(spheres->sphereCount(id, l));
   }
 
-  volumes::LinkVolumeOptions fit_options;
+  volume::LinkVolumeOptions fit_options;
   if (!options.fits) {
     fit_options.sphere_counts.clear();
     fit_options.free_axis = false;
   }
   std::vector<RobotLinkReport> out;
-  for (const volumes::Pa10Link& link : volumes::kPa10Links) {
+  for (const volume::Pa10Link& link : volume::kPa10Links) {
     RobotLinkReport r;
     r.link = link;
     r.mesh_path = (std::filesystem::path(options.meshes) / link.mesh).string();
@@ -66,11 +66,11 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
       const Bone& f = fitted->bones()[static_cast<std::size_t>(fb)];
       r.fitted_capsule = {f.start, f.end, f.surface_radius};
     }
-    const volumes::TriangleMesh mesh = io::readMesh(r.mesh_path);
-    if (volumes::badEdgeCount(mesh) != 0)
+    const volume::TriangleMesh mesh = io::readMesh(r.mesh_path);
+    if (volume::badEdgeCount(mesh) != 0)
       throw InputError(r.mesh_path, 0, "", "a closed, consistently oriented mesh (" +
-                                               std::to_string(volumes::badEdgeCount(mesh)) + " bad edges)");
-    r.fit = volumes::analyseLink(mesh, Segment{bone.start, bone.end}, fit_options);
+                                               std::to_string(volume::badEdgeCount(mesh)) + " bad edges)");
+    r.fit = volume::analyseLink(mesh, Segment{bone.start, bone.end}, fit_options);
     // assimp keeps coordinates in single precision (relative error 6e-8, < 2e-8 m here): pad the
     // fitted shapes so they also hold the vertices as written in the file.
     constexpr double kPad = 1e-7;
@@ -84,10 +84,10 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {
       const int k = per_link[b];
       std::vector<Eigen::Vector3d> centres(k);
       std::vector<double> params(k);
-      const volumes::CapsuleCovering cov = volumes::coverCapsule(r.model_capsule, centres, params);
+      const volume::CapsuleCovering cov = volume::coverCapsule(r.model_capsule, centres, params);
       std::vector<Sphere> spheres;
       for (const auto& c : centres) spheres.push_back({c, cov.radius});
-      r.sphere_sets[name] = volumes::sphereUnionVolume(spheres, 512);
+      r.sphere_sets[name] = volume::sphereUnionVolume(spheres, 512);
     }
     out.push_back(std::move(r));
   }

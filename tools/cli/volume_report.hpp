@@ -14,14 +14,14 @@
 namespace hriprox::cli {
 
 struct RobotLinkReport {
-  volumes::Pa10Link link;
+  volume::Pa10Link link;
   std::string mesh_path;
-  volumes::LinkVolumes fit;  // real volume and the shapes fitted to the mesh (mesh frame, m)
+  volume::LinkVolumes fit;  // real volume and the shapes fitted to the mesh (mesh frame, m)
   Capsule model_capsule;     // the robot model's bone with its surface radius (node frame)
   Capsule fitted_capsule;    // the fitted model's bone (RobotVolumeOptions::fitted; node frame)
   // Union volume (m³) of the spheres a Bullet backend puts on the model capsule, by backend
   // name: every Bullet sphere-set backend of the registry ("bullet", "bullet_2380", "bullet_1886").
-  std::map<std::string, volumes::SphereUnionVolume> sphere_sets;
+  std::map<std::string, volume::SphereUnionVolume> sphere_sets;
 };
 
 struct RobotVolumeOptions {

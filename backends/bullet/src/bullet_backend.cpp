@@ -206,7 +206,7 @@ struct BulletBackend::Impl {
         }
         continue;
       }
-      const volumes::CapsuleCovering cov = volumes::coverCapsule(caps[l], std::span(a.centres).subspan(first, count),
+      const volume::CapsuleCovering cov = volume::coverCapsule(caps[l], std::span(a.centres).subspan(first, count),
                                                std::span(a.params).subspan(first, count));
       a.link_excess[l] = cov.excess;
       for (std::uint32_t s = first; s < first + count; ++s) {

@@ -33,7 +33,7 @@ constexpr double kGjkTolerance = 1e-12;
 // A capsule holding every vertex (so the convex hull, so every triangle) of a mesh, in the mesh
 // frame: its segment spans the vertices along their principal axis. Only a lower bound for
 // pruning, so it need not be the smallest.
-Capsule boundingCapsule(const volumes::TriangleMesh& mesh) {
+Capsule boundingCapsule(const volume::TriangleMesh& mesh) {
   Vector3d mean = Vector3d::Zero();
   for (const Vector3d& v : mesh.vertices) mean += v;
   mean /= static_cast<double>(mesh.vertices.size());
@@ -55,7 +55,7 @@ Capsule boundingCapsule(const volumes::TriangleMesh& mesh) {
 }
 
 struct MeshLink {
-  std::shared_ptr<const volumes::TriangleMesh> mesh;  // as given (link frame)
+  std::shared_ptr<const volume::TriangleMesh> mesh;  // as given (link frame)
   std::shared_ptr<Bvh> bvh;
   std::unique_ptr<fcl::CollisionObjectd> object;
   Capsule bound_local;  // holds the mesh, link frame
@@ -74,7 +74,7 @@ struct Link {
   double motion = 0.0;  // dynamic − surface radius
 };
 
-std::unique_ptr<MeshLink> makeMeshLink(std::shared_ptr<const volumes::TriangleMesh> mesh) {
+std::unique_ptr<MeshLink> makeMeshLink(std::shared_ptr<const volume::TriangleMesh> mesh) {
   auto m = std::make_unique<MeshLink>();
   m->bvh = std::make_shared<Bvh>();
   std::vector<fcl::Vector3d> vertices(mesh->vertices.begin(), mesh->vertices.end());
@@ -154,7 +154,7 @@ PairDistance meshCapsule(const Link& la, const Isometry3d& pose, const Link& lb,
   fcl::DistanceResultd fr;
   const double d = fcl::distance(m.object.get(), shapeObject(lb), request, fr);
   const Segment core = coreIn(pose, cb);
-  const bool maybe_inside = inBox(m, core.a) && volumes::insideMesh(core.a, *m.mesh);
+  const bool maybe_inside = inBox(m, core.a) && volume::insideMesh(core.a, *m.mesh);
   PairDistance p;
   if (d > 0.0 && !maybe_inside) {
     p.point_a = fr.nearest_points[0];
@@ -172,7 +172,7 @@ PairDistance meshCapsule(const Link& la, const Isometry3d& pose, const Link& lb,
     p.point_a += la.motion * p.normal;
   } else {
     // Touching, crossing or inside: brute force over the triangles, in the mesh frame.
-    const volumes::MeshClosest c = volumes::closestSegmentMesh(core, *m.mesh);
+    const volume::MeshClosest c = volume::closestSegmentMesh(core, *m.mesh);
     const double e = c.closest.distance;
     const bool inside = maybe_inside && e > 0.0;
     Vector3d n = inside ? Vector3d(c.closest.on_triangle - c.closest.on_other)
@@ -198,8 +198,8 @@ PairDistance meshMesh(const Link& la, const Isometry3d& pa, const Link& lb, cons
   const double d = fcl::distance(la.mesh->object.get(), lb.mesh->object.get(), request, fr);
   const Vector3d vb = pa.inverse() * (pb * lb.mesh->mesh->vertices.front());
   const Vector3d va = pb.inverse() * (pa * la.mesh->mesh->vertices.front());
-  const bool nested = (inBox(*la.mesh, vb) && volumes::insideMesh(vb, *la.mesh->mesh)) ||
-                      (inBox(*lb.mesh, va) && volumes::insideMesh(va, *lb.mesh->mesh));
+  const bool nested = (inBox(*la.mesh, vb) && volume::insideMesh(vb, *la.mesh->mesh)) ||
+                      (inBox(*lb.mesh, va) && volume::insideMesh(va, *lb.mesh->mesh));
   PairDistance p;
   p.point_a = fr.nearest_points[0];
   p.point_b = fr.nearest_points[1];

@@ -36,11 +36,12 @@ struct Sphere {
 
 inline Capsule toCapsule(const Sphere& s) { return {s.center, s.center, s.radius}; }
 
-// Exact volumes (m³): capsule πr²L + 4/3 πr³, sphere 4/3 πr³.
-inline double volume(const Sphere& s) {
+// Exact volumes (m³): capsule πr²L + 4/3 πr³, sphere 4/3 πr³. (volumeOf, not volume: that is
+// the namespace hriprox::volume.)
+inline double volumeOf(const Sphere& s) {
   return 4.0 / 3.0 * std::numbers::pi * s.radius * s.radius * s.radius;
 }
-inline double volume(const Capsule& c) {
+inline double volumeOf(const Capsule& c) {
   const double r2 = c.radius * c.radius;
   return std::numbers::pi * r2 * c.length() + 4.0 / 3.0 * std::numbers::pi * r2 * c.radius;
 }

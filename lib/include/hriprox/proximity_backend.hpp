@@ -170,10 +170,10 @@ class ProximityBackend {
   // frame (m), placed every frame by the link pose given to updateActor. Backends that measure
   // to meshes ("fcl_mesh") use it; the others ignore it. The motion term of the link (dynamic
   // minus surface radius) inflates the mesh as it inflates the capsule. Null removes the mesh.
-  // Throws InputError for a mesh that fails volumes::validate. Until the next updateActor with
+  // Throws InputError for a mesh that fails volume::validate. Until the next updateActor with
   // poses, a newly meshed link sits at the identity pose.
-  void setLinkMesh(ActorId actor, LinkIndex link, std::shared_ptr<const volumes::TriangleMesh> mesh);
-  const std::shared_ptr<const volumes::TriangleMesh>& linkMesh(ActorId actor, LinkIndex link) const;
+  void setLinkMesh(ActorId actor, LinkIndex link, std::shared_ptr<const volume::TriangleMesh> mesh);
+  const std::shared_ptr<const volume::TriangleMesh>& linkMesh(ActorId actor, LinkIndex link) const;
   bool hasLinkMeshes(ActorId actor) const;
   std::span<const Eigen::Isometry3d> linkPoses(ActorId actor) const;  // empty without meshes
 
@@ -194,7 +194,7 @@ class ProximityBackend {
     std::vector<unsigned char> enabled;  // per link (not vector<bool>: spans and speed)
     std::vector<Capsule> capsules;
     std::vector<double> surface_radii;
-    std::vector<std::shared_ptr<const volumes::TriangleMesh>> meshes;  // per link, may be null
+    std::vector<std::shared_ptr<const volume::TriangleMesh>> meshes;  // per link, may be null
     std::vector<Eigen::Isometry3d> poses;  // per link while the actor has meshes, else empty
   };
   const Actor& actor(ActorId id) const;

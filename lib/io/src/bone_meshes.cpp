@@ -16,10 +16,10 @@ std::string boneMeshPath(const Bone& bone, const std::string& model_path, const 
   return (std::filesystem::path(mesh_dir) / mesh).string();
 }
 
-std::vector<std::shared_ptr<const volumes::TriangleMesh>> loadBoneMeshes(const Skeleton& skeleton,
+std::vector<std::shared_ptr<const volume::TriangleMesh>> loadBoneMeshes(const Skeleton& skeleton,
                                                                          const std::string& model_path,
                                                                          const std::string& mesh_dir) {
-  std::vector<std::shared_ptr<const volumes::TriangleMesh>> out;
+  std::vector<std::shared_ptr<const volume::TriangleMesh>> out;
   for (const Bone& bone : skeleton.bones()) {
     const std::string path = boneMeshPath(bone, model_path, mesh_dir);
     if (path.empty()) {
@@ -27,7 +27,7 @@ std::vector<std::shared_ptr<const volumes::TriangleMesh>> loadBoneMeshes(const S
       continue;
     }
     try {
-      out.push_back(std::make_shared<const volumes::TriangleMesh>(readMesh(path)));
+      out.push_back(std::make_shared<const volume::TriangleMesh>(readMesh(path)));
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()) + " (mesh of bone '" + bone.name + "' in " + model_path +
                        (mesh_dir.empty() ? "; --meshes DIR says where the meshes are)" : ", looked for in --meshes " + mesh_dir + ")"));

@@ -12,7 +12,7 @@
 
 namespace hriprox::io {
 
-volumes::TriangleMesh readMesh(const std::string& path, const MeshReadOptions& options) {
+volume::TriangleMesh readMesh(const std::string& path, const MeshReadOptions& options) {
   if (!std::isfinite(options.scale) || options.scale <= 0.0)
     throw InputError(path, 0, "scale", "a finite scale > 0");
   Assimp::Importer importer;
@@ -23,7 +23,7 @@ volumes::TriangleMesh readMesh(const std::string& path, const MeshReadOptions& o
   if (scene == nullptr)
     throw InputError(path, 0, "", std::string("a mesh file assimp can read (") + importer.GetErrorString() + ")");
 
-  volumes::TriangleMesh mesh;
+  volume::TriangleMesh mesh;
   std::map<std::tuple<double, double, double>, int> index;  // weld by exact position
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* am = scene->mMeshes[m];

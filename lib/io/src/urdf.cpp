@@ -137,15 +137,15 @@ void addGeometry(const urdf::Geometry& g, const Eigen::Isometry3d& origin, LinkG
       if (path.empty() || !std::filesystem::exists(path))
         throw InputError(urdf_path, line, field,
                          "a mesh file that exists, got '" + m.filename + "'" + (path.empty() ? "" : " (looked for " + path + ")") + hint);
-      volumes::TriangleMesh mesh;
+      volume::TriangleMesh mesh;
       try {
         mesh = readMesh(path);
       } catch (const InputError& e) {
         throw InputError(urdf_path, line, field, "a readable mesh, got '" + m.filename + "': " + e.what() + hint);
       }
       const Eigen::Vector3d scale(m.scale.x, m.scale.y, m.scale.z);
-      for (const Eigen::Vector3d& v : volumes::uniqueVertices(mesh)) out.balls.push_back({origin * v.cwiseProduct(scale), 0.0});
-      if (volumes::badEdgeCount(mesh) == 0) out.volume += std::fabs(volumes::signedVolume(mesh) * scale.prod());
+      for (const Eigen::Vector3d& v : volume::uniqueVertices(mesh)) out.balls.push_back({origin * v.cwiseProduct(scale), 0.0});
+      if (volume::badEdgeCount(mesh) == 0) out.volume += std::fabs(volume::signedVolume(mesh) * scale.prod());
       else out.volume_known = false;
       what << path;
       if (scale != Eigen::Vector3d::Ones()) what << " scaled (" << scale.x() << ", " << scale.y() << ", " << scale.z() << ")";
@@ -198,13 +198,13 @@ Bone boneBoundBone(const Skeleton& skel, int node, int child, const LinkGeometry
 // same geometry in their own frame (a robot's repeated parts, both fingers of a gripper) are
 // fitted once: `cache` maps the balls' coordinates to their capsule.
 using FitCache = std::map<std::vector<double>, Capsule>;
-Bone fittedBone(int node, const LinkGeometry& geometry, const volumes::CapsuleFitOptions& fit, FitCache& cache) {
+Bone fittedBone(int node, const LinkGeometry& geometry, const volume::CapsuleFitOptions& fit, FitCache& cache) {
   std::vector<double> key;
   key.reserve(4 * geometry.balls.size());
   for (const Sphere& b : geometry.balls) key.insert(key.end(), {b.center.x(), b.center.y(), b.center.z(), b.radius});
   auto at = cache.find(key);
   if (at == cache.end())
-    at = cache.emplace(std::move(key), volumes::fitMinimumCapsule(std::span<const Sphere>(geometry.balls), fit)).first;
+    at = cache.emplace(std::move(key), volume::fitMinimumCapsule(std::span<const Sphere>(geometry.balls), fit)).first;
   const Capsule& c = at->second;
   Bone bone;
   bone.node = node;

@@ -39,7 +39,7 @@ void checkCapsule(const Capsule& c, std::size_t i, const char* which) {
 // The smallest capsule holding points (radii None) or balls (centres with radii).
 Capsule fitCapsule(py::handle points_in, py::handle radii_in, int directions, int refine) {
   const Rows p = rowsOf(points_in, "points", 3, "3");
-  volumes::CapsuleFitOptions options;
+  volume::CapsuleFitOptions options;
   options.directions = directions;
   options.refine = refine;
   if (!(directions >= 1)) throw InputError("", 0, "directions", "at least one direction");
@@ -51,7 +51,7 @@ Capsule fitCapsule(py::handle points_in, py::handle radii_in, int directions, in
     balls[i] = {{row[0], row[1], row[2]}, radii_in.is_none() ? 0.0 : r.data()[i]};
   }
   py::gil_scoped_release release;
-  return volumes::fitMinimumCapsule(std::span<const Sphere>(balls), options);
+  return volume::fitMinimumCapsule(std::span<const Sphere>(balls), options);
 }
 
 py::dict distance(py::handle a_in, py::handle b_in, py::handle ra_in, py::handle c_in, py::handle d_in,
@@ -174,7 +174,7 @@ void bindGeometry(py::module_& m) {
       .def_property_readonly("b", [](const Capsule& c) { return vec3(c.b); }, "segment end (m), shape (3,)")
       .def_readonly("radius", &Capsule::radius, "radius (m)")
       .def_property_readonly("length", &Capsule::length, "segment length (m)")
-      .def_property_readonly("volume", [](const Capsule& c) { return volume(c); }, "exact volume (m^3)")
+      .def_property_readonly("volume", [](const Capsule& c) { return volumeOf(c); }, "exact volume (m^3)")
       .def("__repr__", [](const Capsule& c) {
         std::ostringstream s;
         s.precision(17);

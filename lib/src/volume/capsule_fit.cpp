@@ -11,7 +11,7 @@
 
 #include "hriprox/error.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Vec = Eigen::Vector3d;
@@ -373,8 +373,8 @@ Capsule fitCapsuleFree(std::span<const Eigen::Vector3d> points, const Segment& s
     // Never worse than the starting line itself.
     for (const auto& [o, dir] : {std::pair<Vec, Vec>{l.point, l.unit}, std::pair<Vec, Vec>{p0, d0}}) {
       const Capsule c = makeCapsule(points, o, dir, fitOnLine(project(points, o, dir), 2048));
-      if (volume(c) < best_volume) {
-        best_volume = volume(c);
+      if (volumeOf(c) < best_volume) {
+        best_volume = volumeOf(c);
         best = c;
       }
     }
@@ -470,4 +470,4 @@ Capsule denseDirectionSearch(std::span<const Sphere> balls, int directions, int 
   return makeCapsule(balls, best.point, best.unit, fitOnLine(project(balls, best.point, best.unit), 2048));
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -9,7 +9,7 @@
 #include "hriprox/error.hpp"
 #include "interval_union.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Interval = std::pair<double, double>;  // empty when first > second
@@ -99,4 +99,4 @@ double capsuleUnionVolume(std::span<const Capsule> capsules, int columns) {
   return static_cast<double>(sum * static_cast<long double>(h) * h);
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

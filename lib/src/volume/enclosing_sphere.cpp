@@ -10,7 +10,7 @@
 
 #include "hriprox/error.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Vec = Eigen::Vector3d;
@@ -126,4 +126,4 @@ Sphere minimalEnclosingSphere(std::span<const Eigen::Vector3d> points) {
   return s;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -6,7 +6,7 @@
 #include <utility>
 #include <vector>
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 // Sorts `iv` in place by start; intervals with start > end (empty) count nothing.
 inline double unionLength(std::vector<std::pair<double, double>>& iv) {
@@ -26,4 +26,4 @@ inline double unionLength(std::vector<std::pair<double, double>>& iv) {
   return total + (b - a);
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -5,7 +5,7 @@
 #include "hriprox/volume/enclosing_sphere.hpp"
 #include "hriprox/volume/sphere_covering.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 LinkVolumes analyseLink(const TriangleMesh& mesh, const Segment& bone, const LinkVolumeOptions& options) {
   validate(mesh, "<mesh>");
@@ -17,7 +17,7 @@ LinkVolumes analyseLink(const TriangleMesh& mesh, const Segment& bone, const Lin
   out.ssl_bone = {bone.a, bone.b, 0.0};
   out.ssl_bone.radius = farthestFromSegment(points, out.ssl_bone);
   out.ssl_free = options.free_axis ? fitMinimumCapsule(points) : out.ssl;
-  if (volume(out.ssl) < volume(out.ssl_free)) out.ssl_free = out.ssl;  // free includes the bone axis
+  if (volumeOf(out.ssl) < volumeOf(out.ssl_free)) out.ssl_free = out.ssl;  // free includes the bone axis
   out.sphere = minimalEnclosingSphere(points);
   for (int k : options.sphere_counts) {
     SphereCovering c;
@@ -29,4 +29,4 @@ LinkVolumes analyseLink(const TriangleMesh& mesh, const Segment& bone, const Lin
   return out;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -12,7 +12,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/volume/triangle_distance.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Eigen::Vector3d;
@@ -396,4 +396,4 @@ std::vector<MeshSphereSet> splitSpheresOverMeshes(const std::vector<const Triang
   return sets;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

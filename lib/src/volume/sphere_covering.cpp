@@ -7,7 +7,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/volume/enclosing_sphere.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Vec = Eigen::Vector3d;
@@ -122,7 +122,7 @@ std::vector<Sphere> coverMeshWithSpheres(const TriangleMesh& mesh, const Eigen::
           const double c = cuts[i] + dir * step;
           if (c <= cuts[i - 1] || c >= cuts[i + 1]) break;
           const Sphere a = slabs.sphere(cuts[i - 1], c), b = slabs.sphere(c, cuts[i + 1]);
-          if (volume(a) + volume(b) < volume(spheres[i - 1]) + volume(spheres[i]) - 1e-15) {
+          if (volumeOf(a) + volumeOf(b) < volumeOf(spheres[i - 1]) + volumeOf(spheres[i]) - 1e-15) {
             cuts[i] = c;
             spheres[i - 1] = a;
             spheres[i] = b;
@@ -136,4 +136,4 @@ std::vector<Sphere> coverMeshWithSpheres(const TriangleMesh& mesh, const Eigen::
   return spheres;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -8,7 +8,7 @@
 #include "hriprox/error.hpp"
 #include "interval_union.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 SphereUnionVolume sphereUnionVolume(std::span<const Sphere> spheres, int columns) {
   if (columns < 1) throw InputError("", 0, "columns", "at least one column");
   SphereUnionVolume out;
@@ -82,4 +82,4 @@ SphereUnionVolume sphereUnionVolume(std::span<const Sphere> spheres, int columns
   return out;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

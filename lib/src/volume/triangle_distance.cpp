@@ -5,7 +5,7 @@
 
 #include "hriprox/segment_distance.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 using Eigen::Vector3d;
@@ -128,4 +128,4 @@ bool insideMesh(const Vector3d& p, const TriangleMesh& mesh) {
   return omega / (4.0 * std::numbers::pi) >= 0.5;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

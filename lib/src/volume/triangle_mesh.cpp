@@ -6,7 +6,7 @@
 
 #include "hriprox/error.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 double signedVolume(const TriangleMesh& mesh) {
   // Sum in long double: cancellation between large tetrahedra on both sides of the origin.
@@ -61,4 +61,4 @@ std::vector<Eigen::Vector3d> uniqueVertices(const TriangleMesh& mesh) {
   return v;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

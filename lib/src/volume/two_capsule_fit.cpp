@@ -10,7 +10,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/volume/capsule_union_volume.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 MeshCut cutMesh(const TriangleMesh& mesh, const Eigen::Vector3d& n, double offset) {
   MeshCut s;
@@ -111,4 +111,4 @@ TwoCapsuleFit fitTwoCapsules(const TriangleMesh& mesh, const Eigen::Vector3d& ax
   return out;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -7,7 +7,7 @@
 
 #include "hriprox/error.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 namespace {
 
 struct Crossing {
@@ -164,4 +164,4 @@ UnionVolume unionVolume(const TriangleMesh& mesh, const UnionVolumeOptions& opti
   return r;
 }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

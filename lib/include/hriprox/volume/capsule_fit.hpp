@@ -10,7 +10,7 @@
 
 #include "hriprox/geometry.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 // The capsule of least volume whose segment lies on the line through `point` with direction
 // `direction` (any length > 0) and which contains every point. Both end points and the radius
@@ -73,4 +73,4 @@ double farthestFromSegment(std::span<const Sphere> balls, const Capsule& capsule
 // Every point as a ball of radius 0.
 std::vector<Sphere> asBalls(std::span<const Eigen::Vector3d> points);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

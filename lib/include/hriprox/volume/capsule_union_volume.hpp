@@ -6,7 +6,7 @@
 
 #include "hriprox/geometry.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 // Along each vertical line through the centre of a grid column the chord of every capsule is
 // exact (a capsule is convex, so its chord is one interval: the union of its cylinder's and
@@ -18,4 +18,4 @@ namespace hriprox::volumes {
 // InputError for an invalid capsule or columns < 1.
 double capsuleUnionVolume(std::span<const Capsule> capsules, int columns = 512);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -7,7 +7,7 @@
 
 #include "hriprox/geometry.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 // Smallest sphere containing every point (metres, same frame as the points). Expected linear
 // time; the points are visited in a fixed pseudo-random order, so the result is reproducible.
@@ -20,4 +20,4 @@ Sphere minimalEnclosingSphere(std::span<const Eigen::Vector3d> points);
 // smallest sphere through a subset that contains the rest.
 Sphere sphereThrough(std::span<const Eigen::Vector3d> boundary);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -9,7 +9,7 @@
 #include "hriprox/volume/triangle_mesh.hpp"
 #include "hriprox/volume/union_volume.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct LinkVolumeOptions {
   UnionVolumeOptions union_options;
@@ -39,4 +39,4 @@ LinkVolumes analyseLink(const TriangleMesh& mesh, const Segment& bone, const Lin
 // Waste of a bounding volume (m³): what it encloses beyond the real volume.
 inline double waste(double bounding_volume, double real_volume) { return bounding_volume - real_volume; }
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -32,7 +32,7 @@
 #include "hriprox/geometry.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct MeshSphereSet {
   std::vector<Sphere> spheres;  // mesh frame, metres
@@ -92,4 +92,4 @@ MeshSphereSet fitSpheresToMesh(const TriangleMesh& mesh, int k, const MeshCoverO
 std::vector<MeshSphereSet> splitSpheresOverMeshes(const std::vector<const TriangleMesh*>& meshes, int total,
                                                   const MeshCoverOptions& options = {});
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

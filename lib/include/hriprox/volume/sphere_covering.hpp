@@ -11,7 +11,7 @@
 #include "hriprox/geometry.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 // The k spheres covering a capsule of core length L and radius r with the smallest common
 // radius R. Placement: the end spheres are moved inward by u = R − r (so that they still
@@ -46,4 +46,4 @@ double coveringExcess(double length, double radius, int k);
 std::vector<Sphere> coverMeshWithSpheres(const TriangleMesh& mesh, const Eigen::Vector3d& point,
                                          const Eigen::Vector3d& direction, int k);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -6,7 +6,7 @@
 
 #include "hriprox/geometry.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct SphereUnionVolume {
   double volume = 0.0;  // m³, best estimate (midpoint rule on the grid)
@@ -22,4 +22,4 @@ struct SphereUnionVolume {
 // the bracket width shrinks linearly with the column size.
 SphereUnionVolume sphereUnionVolume(std::span<const Sphere> spheres, int columns = 1024);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -10,7 +10,7 @@
 #include "hriprox/geometry.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct TriangleClosest {
   Eigen::Vector3d on_triangle = Eigen::Vector3d::Zero();
@@ -45,4 +45,4 @@ MeshClosest closestSegmentMesh(const Segment& s, const TriangleMesh& mesh);
 // triangles seen from p, over 4π) is at least 1/2. Points on the surface may go either way.
 bool insideMesh(const Eigen::Vector3d& p, const TriangleMesh& mesh);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct TriangleMesh {
   std::vector<Eigen::Vector3d> vertices;     // metres, in the mesh's frame
@@ -32,4 +32,4 @@ void validate(const TriangleMesh& mesh, const std::string& source);
 // Unique vertex positions (exact duplicates removed): the candidates for fitting.
 std::vector<Eigen::Vector3d> uniqueVertices(const TriangleMesh& mesh);
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -24,7 +24,7 @@
 #include "hriprox/volume/capsule_fit.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct TwoCapsuleFitOptions {
   int splits = 9;          // plane positions per axis, at k/(splits+1) of the extent
@@ -52,4 +52,4 @@ MeshCut cutMesh(const TriangleMesh& mesh, const Eigen::Vector3d& normal, double 
 TwoCapsuleFit fitTwoCapsules(const TriangleMesh& mesh, const Eigen::Vector3d& axis,
                              const TwoCapsuleFitOptions& options = {});
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

@@ -6,7 +6,7 @@
 
 #include "hriprox/volume/triangle_mesh.hpp"
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct UnionVolumeOptions {
   // Columns along the longer side of the mesh's xy bounding box (square columns).
@@ -39,4 +39,4 @@ struct UnionVolume {
 // are counted once. Orientation: outward normals (counter-clockwise seen from outside).
 UnionVolume unionVolume(const TriangleMesh& mesh, const UnionVolumeOptions& options = {});
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume

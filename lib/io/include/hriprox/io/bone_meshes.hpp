@@ -19,7 +19,7 @@ std::string boneMeshPath(const Bone& bone, const std::string& model_path, const 
 // One entry per bone of `skeleton` (in bone order), null for a bone without `mesh:`; the meshes
 // are in metres, in the node frame. Throws InputError naming the mesh file, the bone and the
 // model file when a mesh cannot be read (and the --meshes option that can say where they are).
-std::vector<std::shared_ptr<const volumes::TriangleMesh>> loadBoneMeshes(const Skeleton& skeleton,
+std::vector<std::shared_ptr<const volume::TriangleMesh>> loadBoneMeshes(const Skeleton& skeleton,
                                                                          const std::string& model_path,
                                                                          const std::string& mesh_dir = "");
 

@@ -1,5 +1,5 @@
 // Reads a triangle mesh (STL, OBJ, PLY, COLLADA, … — whatever assimp reads) into the
-// TriangleMesh of hriprox::volumes, with node transforms applied and vertices welded.
+// TriangleMesh of hriprox::volume, with node transforms applied and vertices welded.
 #pragma once
 
 #include <string>
@@ -17,6 +17,6 @@ struct MeshReadOptions {
 // is closed when the file's surface is; the winding of the file is kept. assimp stores
 // coordinates in single precision: expect a relative rounding of about 6e-8. Throws InputError
 // naming the file when it cannot be read or has no triangles.
-volumes::TriangleMesh readMesh(const std::string& path, const MeshReadOptions& options = {});
+volume::TriangleMesh readMesh(const std::string& path, const MeshReadOptions& options = {});
 
 }  // namespace hriprox::io

@@ -29,12 +29,12 @@ struct UrdfOptions {
   // cannot be found (e.g. "--package NAME=DIR", "the actor's packages: key").
   std::string package_hint = "UrdfOptions::packages";
   // false (default): each link's bone is the minimum-volume capsule of its collision geometry
-  // with a free axis (volumes::fitMinimumCapsule), its segment anywhere in the link frame.
+  // with a free axis (volume::fitMinimumCapsule), its segment anywhere in the link frame.
   // true: the earlier bone-bound capsule, for comparison: from the link origin to its child
   // link's origin (a leaf: to the geometry's farthest point), radius the smallest that holds
   // the geometry around that segment.
   bool bone_bound = false;
-  volumes::CapsuleFitOptions fit;
+  volume::CapsuleFitOptions fit;
   MimicPolicy mimic = MimicPolicy::Follow;
   // Receives warnings; null: printed on standard error.
   std::function<void(const std::string&)> warn;

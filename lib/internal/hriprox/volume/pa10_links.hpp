@@ -7,7 +7,7 @@
 #include <optional>
 #include <string_view>
 
-namespace hriprox::volumes {
+namespace hriprox::volume {
 
 struct PaperLinkVolumes {  // Corrales et al., Table 1 (cm³; ratio = (sphere − SSL)/sphere, %)
   double real_cm3, ssl_cm3, sphere_cm3, ratio_pct;
@@ -48,4 +48,4 @@ inline constexpr std::array<Pa10MovingPart, 2> kPa10MovingParts{{
     {"W2", "HAND_R.stl", {0, 1, 0}, -0.03, 0.03},
 }};
 
-}  // namespace hriprox::volumes
+}  // namespace hriprox::volume
