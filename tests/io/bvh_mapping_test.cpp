@@ -84,8 +84,9 @@ TEST(BvhMapping, BoxingToesOntoGypsy18WithBvhLengths) {
   // rotation swings the 22.4 cm Ab→Chest offset): measured max 0.096 m, RMS 0.031 m, all of it
   // above the hips (the per-node table printed above).
   EXPECT_LT(e.max_rotation, 1e-12);
-  EXPECT_LT(e.max_position, 0.10);
-  EXPECT_LT(e.rms_position, 0.04);
+  // The README's figures, at the precision it prints them: within 0.096 m, RMS 0.031 m.
+  EXPECT_NEAR(e.max_position, 0.096, 0.0005);
+  EXPECT_NEAR(e.rms_position, 0.031, 0.0005);
   // The legs hang from the hips with no dropped joint: exact there.
   std::vector<Eigen::Isometry3d> pb(bvh.skeleton.nodes().size()), pm(18);
   for (std::size_t f = 0; f < bvh.frame_count; f += 7) {

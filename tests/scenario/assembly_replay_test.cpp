@@ -192,6 +192,11 @@ TEST_F(AssemblyReplay, DemoStopsWithFittedAndBoneBoundCapsules) {
   for (ActorSpec& a : bone_bound->actors)
     if (a.kind == ActorKind::Robot) a.skeleton = arm;
   check(replayScenario(bone_bound, makeBackend("analytic")), {{{52.90, 66.20}}, 0.488, 52.90});
+  // The README's reason: W1's capsule is 0.149 m in radius bone-bound, 0.057 m fitted.
+  const auto w1_radius = [](const Skeleton& s) { return s.bones()[static_cast<std::size_t>(s.findBone("W1"))].surface_radius; };
+  EXPECT_NEAR(w1_radius(*arm), 0.149, 0.0005);
+  EXPECT_NEAR(w1_radius(io::loadSkeleton(std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml")), 0.057,
+              0.0005);
 }
 
 }  // namespace
