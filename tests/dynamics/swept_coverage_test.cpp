@@ -115,6 +115,14 @@ TEST(SweptCoverage, ReadmeFigures) {
     EXPECT_NEAR(c.escapedPercent(), row.escaped_pct, pct_tol);
     EXPECT_NEAR(1e3 * c.excursion_p99, row.p99_mm, 0.05);
     EXPECT_NEAR(1e3 * c.inflation_mean, row.inflation_mm, 0.05);
+    // "The worst cases (65–165 mm) are the left hand at 23.95 s, as the boxer falls, and the
+    // left upper arm at 9.1 s": eq. 1 at 10 and at 50 ms.
+    if (row.v == Variant::Paper && row.every != 2) {
+      const bool ten = row.every == 1;
+      EXPECT_NEAR(1e3 * c.excursion_max, ten ? 65.0 : 165.0, 0.5);
+      EXPECT_EQ(c.worst_bone, ten ? "left_hand" : "left_upper_arm");
+      EXPECT_NEAR(c.worst_time, ten ? 23.95 : 9.1, ten ? 0.005 : 0.05);
+    }
   }
 }
 
