@@ -28,6 +28,8 @@ struct Row {
   double slowed = 0.0;      // s, 0 < s < 1 before completion
   double min_distance = 1e9;
   int violations = 0;  // frames moving with d < S_p(s·v_r)
+  double top_speed = 0.0;       // m/s, the largest v_r (commanded speed towards the human)
+  double top_speed_near = 0.0;  // m/s, the same within 1 m of the human
 };
 
 Row measure(const std::shared_ptr<Scenario>& sc, double duration) {
@@ -44,6 +46,10 @@ Row measure(const std::shared_ptr<Scenario>& sc, double duration) {
     e.step();
     const MonitorRecord& m = e.result().monitor(f, 0);
     if (std::isfinite(m.distance)) row.min_distance = std::min(row.min_distance, m.distance);
+    if (std::isfinite(m.robot_speed)) {
+      row.top_speed = std::max(row.top_speed, m.robot_speed);
+      if (m.distance < 1.0) row.top_speed_near = std::max(row.top_speed_near, m.robot_speed);
+    }
     if (!done_before) {
       if (m.speed_scale == 0.0) row.standstill += sc->period;
       else if (m.speed_scale < 1.0) row.slowed += sc->period;
@@ -103,6 +109,18 @@ TEST(SpeedScalingDemo, StopOnlyAgainstScaling) {
   expect(approach[2], 15.95, 0.05, 2.70, 0.668);
   expect(approach[3], 18.35, 0.70, 4.60, 0.645);
   EXPECT_EQ(approach[0].violations, 14);
+  // Why directed scaling changes nothing on the assembly task and much on approach: robot1
+  // moves towards the operator at 0.10 m/s at most there, and at 0.05 m/s within 1 m of them;
+  // approach's arm reaches out at up to 0.53 m/s (the monitor's v_r in the directed scaling
+  // runs, to the digit the README shows).
+  std::printf("v_r max: assembly %.4f (within 1 m %.4f), approach %.4f m/s\n", assembly[2].top_speed,
+              assembly[2].top_speed_near, approach[2].top_speed);
+  EXPECT_NEAR(assembly[2].top_speed, 0.10, 0.005);
+  EXPECT_NEAR(assembly[2].top_speed_near, 0.05, 0.005);
+  EXPECT_NEAR(approach[2].top_speed, 0.53, 0.005);
+  // ... so within 1 m S_p(v_r) exceeds S_p at rest by v_r·(T_r + T_s/2): at most 1.2 cm.
+  const SpeedSeparation sp;
+  EXPECT_NEAR(protectiveSeparation(sp, assembly[2].top_speed_near) - protectiveSeparation(sp, 0.0), 0.012, 0.0005);
 }
 
 }  // namespace
