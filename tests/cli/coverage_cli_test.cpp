@@ -9,9 +9,10 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
-#include <vector>
 #include <string>
+#include <vector>
 
 #include "hriprox/io/motion_limits.hpp"
 #include "hriprox/swept_coverage.hpp"
@@ -94,6 +95,9 @@ TEST_F(CoverageCli, ObservedMotion) {
   ASSERT_EQ(r.status, 0) << r.output;
   // The table the shipped limits cite (models/limits/human.yaml): the left hand's 8.52 m/s.
   EXPECT_NE(r.output.find("left_hand                      8.52"), std::string::npos) << r.output;
+  // ... and the README's "second differences on this capture reach 800 m/s²": the largest,
+  // 799.5 m/s² (right upper arm and forearm).
+  EXPECT_TRUE(std::regex_search(r.output, std::regex("right_upper_arm +5\\.90 +799\\.5\n"))) << r.output;
 }
 
 TEST_F(CoverageCli, WarnsAboutAnImplausibleHeight) {
