@@ -14,6 +14,7 @@ The result files (paths relative to the repository root):
   docs/results/pa10_two_capsules.json  hriprox fit --capsules-per-link 2 --json
   docs/results/compare_assembly.json   hriprox compare --json on the assembly task
   docs/results/demo.txt                the comparison ./tools/dev demo prints (out/demo/demo.txt)
+  models/spheres/*.yaml                the sphere models hriprox spheres writes
   bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below), through the
                                        templates docs/templates/NAME.md: each {{KIND:ARG…}} in
                                        them becomes a figure of a run (see placeholder())
@@ -281,6 +282,25 @@ def template(name):
     return reflow(re.sub(r"\{\{([a-z0-9_]+(?::[^:}]+)*)\}\}", placeholder, text).split("\n"))
 
 
+def sphere_models():
+    """The robot's spheres per PA-10 link on its mesh and the set's excess over the mesh, from
+    the two sphere models (their `link_spheres` and `fit.robot.*.mesh_excess`)."""
+    import yaml  # python3-yaml
+    def read(name):
+        with open(os.path.join(ROOT, "models", name)) as f:
+            return yaml.safe_load(f)
+    arm = read("robots/pa10.yaml")
+    mesh = {n["name"]: n["bone"].get("mesh") for n in arm["nodes"] if "bone" in n}
+    models = [read("spheres/martinez_salvador_2380.yaml"), read("spheres/balan_bone_1886.yaml")]
+    rows = ["| link (mesh) | bullet_2380: spheres | excess | bullet_1886: spheres | excess |", "|---|---|---|---|---|"]
+    for link in models[0]["link_spheres"]:
+        cells = [f"{link} ({mesh[link]})"]
+        for m in models:
+            cells += [str(len(m["link_spheres"][link])), f"{fixed(m['fit']['robot'][link]['mesh_excess'] * 1e3, 1)} mm"]
+        rows.append("| " + " | ".join(cells) + " |")
+    return rows
+
+
 PYTHON_CALLS = {  # python_bench.py's labels -> the call as the README writes it
     "clearance, distances only (N = 4096)": "`clearance(robot, Q, details=False)`, N = 4096",
     "clearance, all details (N = 4096)": "`clearance(robot, Q)` (all details), N = 4096",
@@ -330,6 +350,7 @@ BLOCKS = {
     "demo": demo,
     "bench_readers": bench_readers,
     "python_bench": python_bench,
+    "sphere_models": sphere_models,
 }
 TEMPLATES = os.path.join(ROOT, "docs", "templates")
 for _t in sorted(os.listdir(TEMPLATES)) if os.path.isdir(TEMPLATES) else []:
