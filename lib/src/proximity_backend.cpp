@@ -21,9 +21,9 @@ bool isRigid(const Eigen::Isometry3d& pose) {
 ProximityBackend::~ProximityBackend() = default;
 
 const ProximityBackend::Actor& ProximityBackend::actor(ActorId id) const {
-  if (id >= actors_.size() || !actors_[id].alive)
-    throw InputError("", 0, "actor", "no actor with id " + std::to_string(id) + " is registered");
-  return actors_[id];
+  if (id.index() >= actors_.size() || !actors_[id.index()].alive)
+    throw InputError("", 0, "actor", "no actor with id " + std::to_string(id.value) + " is registered");
+  return actors_[id.index()];
 }
 
 ActorId ProximityBackend::addActor(std::string_view name, std::span<const std::string> link_names) {
@@ -46,7 +46,7 @@ ActorId ProximityBackend::addActor(std::string_view name, std::span<const std::s
   a.meshes.resize(link_names.size());
   // Ids are never reused, so a stale id cannot address a newer actor.
   actors_.push_back(std::move(a));
-  const auto id = static_cast<ActorId>(actors_.size() - 1);
+  const auto id = ActorId(static_cast<std::uint32_t>(actors_.size() - 1));
   onActorAdded(id);
   return id;
 }
@@ -54,16 +54,16 @@ ActorId ProximityBackend::addActor(std::string_view name, std::span<const std::s
 void ProximityBackend::removeActor(ActorId id) {
   actor(id);  // validates
   onActorRemoved(id);
-  actors_[id] = Actor{};
+  actors_[id.index()] = Actor{};
 }
 
-bool ProximityBackend::hasActor(ActorId id) const { return id < actors_.size() && actors_[id].alive; }
+bool ProximityBackend::hasActor(ActorId id) const { return id.index() < actors_.size() && actors_[id.index()].alive; }
 
 void ProximityBackend::setLinkEnabled(ActorId id, LinkIndex link, bool enabled) {
   const Actor& a = actor(id);
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
-  actors_[id].enabled[link] = enabled ? 1 : 0;
+  actors_[id.index()].enabled[link] = enabled ? 1 : 0;
   onLinkEnabledChanged(id, link);
 }
 
@@ -74,7 +74,7 @@ bool ProximityBackend::isLinkEnabled(ActorId id, LinkIndex link) const {
 
 ActorId ProximityBackend::actorId(std::string_view name) const {
   for (std::size_t i = 0; i < actors_.size(); ++i)
-    if (actors_[i].alive && actors_[i].name == name) return static_cast<ActorId>(i);
+    if (actors_[i].alive && actors_[i].name == name) return ActorId(static_cast<std::uint32_t>(i));
   throw InputError("", 0, "actor", "no actor named '" + std::string(name) + "' is registered");
 }
 
@@ -133,7 +133,7 @@ void ProximityBackend::updateActor(ActorId id, std::span<const Capsule> capsules
       throw InputError("", 0, a.name + "/" + a.link_names[i],
                        "expected a finite rigid link pose (rotation orthonormal to 1e-6)");
   }
-  Actor& m = actors_[id];
+  Actor& m = actors_[id.index()];
   std::copy(capsules.begin(), capsules.end(), m.capsules.begin());
   for (std::size_t i = 0; i < n; ++i)
     m.surface_radii[i] = surface_radii.empty() ? capsules[i].radius : surface_radii[i];
@@ -147,7 +147,7 @@ void ProximityBackend::setLinkMesh(ActorId id, LinkIndex link,
   if (link >= a.link_names.size())
     throw InputError("", 0, a.name, "no link with index " + std::to_string(link));
   if (mesh) volume::validate(*mesh, a.name + "/" + a.link_names[link] + " mesh");
-  Actor& m = actors_[id];
+  Actor& m = actors_[id.index()];
   m.meshes[link] = std::move(mesh);
   const bool any = std::any_of(m.meshes.begin(), m.meshes.end(), [](const auto& p) { return p != nullptr; });
   if (!any) m.poses.clear();
@@ -168,8 +168,8 @@ bool ProximityBackend::hasLinkMeshes(ActorId id) const { return !actor(id).poses
 std::span<const Eigen::Isometry3d> ProximityBackend::linkPoses(ActorId id) const { return actor(id).poses; }
 
 void ProximityBackend::finish(PairDistance& pair) const {
-  const Actor& a = actors_[pair.a.actor];
-  const Actor& b = actors_[pair.b.actor];
+  const Actor& a = actors_[pair.a.actor.index()];
+  const Actor& b = actors_[pair.b.actor.index()];
   pair.name_a = a.link_names[pair.a.link];
   pair.name_b = b.link_names[pair.b.link];
   // Shrinking both volumes to their surface radii moves the surfaces apart by the motion terms.

@@ -37,7 +37,7 @@ struct ProximityService::Robot {
   Eigen::Isometry3d base = Eigen::Isometry3d::Identity();
   double padding = 0.0;
   double self_margin = 0.0;
-  ActorId actor = 0;
+  ActorId actor{};
   std::vector<double> q;               // current state (what other robots see)
   std::vector<Capsule> capsules;       // at q, padded
   std::vector<double> surface_radii;   // per bone, without padding
@@ -56,7 +56,7 @@ struct ProximityService::Robot {
 
 struct ProximityService::Human {
   std::string name;
-  ActorId actor = 0;
+  ActorId actor{};
   bool has_frame = false;
 };
 

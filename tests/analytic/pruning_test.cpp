@@ -32,7 +32,7 @@ struct Trio {
   std::vector<std::unique_ptr<ProximityBackend>> backends;
   explicit Trio(std::vector<std::unique_ptr<ProximityBackend>> b) : backends(std::move(b)) {}
   ActorId add(const std::string& name, int links) {
-    ActorId id = 0;
+    ActorId id{};
     for (auto& b : backends) id = b->addActor(name, names(name + "_", links));
     return id;
   }

@@ -69,7 +69,7 @@ double bruteForce(const TriangleMesh& ma, const Isometry3d& pa, const TriangleMe
 
 struct Scene {
   std::unique_ptr<ProximityBackend> backend = makeBackend("fcl_mesh");
-  ActorId robot = 0, human = 0;
+  ActorId robot{}, human{};
 };
 
 // One meshed link against one capsule link.

@@ -38,19 +38,19 @@ TEST(FclTuning, SameAnswersAsOnePassWithoutSeedAndFewerTests) {
     backends.push_back(std::make_unique<AnalyticBackend>());
     std::vector<std::size_t> tests(backends.size(), 0);
     for (auto& b : backends) {
-      for (ActorId h = 0; h < 2; ++h) ASSERT_EQ(b->addActor(numbered("human", static_cast<int>(h)), names('h', 18)), h);
-      for (ActorId r = 0; r < 2; ++r) ASSERT_EQ(b->addActor(numbered("robot", static_cast<int>(r)), names('r', 8)), 2 + r);
+      for (std::uint32_t h = 0; h < 2; ++h) ASSERT_EQ(b->addActor(numbered("human", static_cast<int>(h)), names('h', 18)), ActorId(h));
+      for (std::uint32_t r = 0; r < 2; ++r) ASSERT_EQ(b->addActor(numbered("robot", static_cast<int>(r)), names('r', 8)), ActorId(2 + r));
     }
     for (int k = 0; k < 300; ++k) {
       const hriprox::testing::WorkcellFrame f = cell.frame(k);
       std::vector<DistanceResult> results(backends.size());
       for (std::size_t i = 0; i < backends.size(); ++i) {
         ProximityBackend& b = *backends[i];
-        for (ActorId h = 0; h < 2; ++h) b.updateActor(h, f.humans[h]);
-        for (ActorId r = 0; r < 2; ++r) b.updateActor(2 + r, f.robots[r]);
+        for (std::uint32_t h = 0; h < 2; ++h) b.updateActor(ActorId(h), f.humans[h]);
+        for (std::uint32_t r = 0; r < 2; ++r) b.updateActor(ActorId(2 + r), f.robots[r]);
         DistanceRequest request;
         request.max_distance = k % 3 == 0 ? 0.5 : std::numeric_limits<double>::infinity();  // bounded too
-        b.distance(static_cast<ActorId>(k % 2), static_cast<ActorId>(2 + (k / 2) % 2), request, results[i]);
+        b.distance(ActorId(k % 2), ActorId(2 + (k / 2) % 2), request, results[i]);
         tests[i] += results[i].pair_tests;
       }
       const DistanceResult& ref = results[0];

@@ -32,6 +32,10 @@ constexpr RobotId kFirstRobot{0};
 // to them, so passing one for the other does not compile.
 static_assert(!std::is_convertible_v<ActorId, RobotId> && !std::is_convertible_v<LinkIndex, RobotId>);
 static_assert(!std::is_convertible_v<RobotId, ActorId> && !std::is_convertible_v<RobotId, std::size_t>);
+// Nor is a backend ActorId: no link index or count converts to it, nor it to them.
+static_assert(!std::is_convertible_v<LinkIndex, ActorId> && !std::is_convertible_v<std::size_t, ActorId>);
+static_assert(!std::is_convertible_v<ActorId, LinkIndex> && !std::is_convertible_v<ActorId, std::size_t>);
+static_assert(std::is_constructible_v<ActorId, std::uint32_t> && ActorId(3).index() == 3 && ActorId(1) < ActorId(2));
 
 const Eigen::Isometry3d kHumanBase(Eigen::Translation3d(0.75, 0.1, 0.95));
 

@@ -254,7 +254,7 @@ TEST_F(FaultInjection, AnExceptionInAStepStopsWithInternalErrorAndTheReplayGoesO
   backend->on_distance = [&](ActorId, ActorId, DistanceResult&) {
     if (++queries == 13) throw std::runtime_error("query failed on purpose");  // frame 12
   };
-  const ActorId human_id = static_cast<ActorId>(human_);
+  const ActorId human_id = ActorId(static_cast<std::uint32_t>(human_));
   backend->on_update = [&](ActorId id) {
     if (id == human_id && ++updates == 21) throw InputError("", 0, "capsule", "a test refusal");  // frame 20
   };

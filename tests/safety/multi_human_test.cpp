@@ -85,9 +85,9 @@ TEST(MultiHuman, OneFaultyHumanStopsTheRobotWhileTheOthersAreFar) {
 TEST(MultiHuman, AHumanWithoutADistanceIsNeverSkipped) {
   for (const std::size_t extra : {1u, 2u}) {
     auto sc = withFarHumans(extra);
-    const ActorId robot = static_cast<ActorId>(sc->findActor("robot"));
-    const ActorId far0 = static_cast<ActorId>(sc->findActor("far0"));
-    const ActorId walker = static_cast<ActorId>(sc->findActor("human"));
+    const ActorId robot = ActorId(static_cast<std::uint32_t>(sc->findActor("robot")));
+    const ActorId far0 = ActorId(static_cast<std::uint32_t>(sc->findActor("far0")));
+    const ActorId walker = ActorId(static_cast<std::uint32_t>(sc->findActor("human")));
     auto backend = std::make_unique<hriprox::testing::ScriptedBackend>();
     std::size_t frame = 0;
     backend->on_distance = [&](ActorId a, ActorId b, DistanceResult& res) {

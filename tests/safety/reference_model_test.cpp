@@ -217,10 +217,10 @@ EngineRun engine(const Script& script) {
   auto backend = std::make_unique<hriprox::testing::ScriptedBackend>(std::unique_ptr<ProximityBackend>());  // the script answers
   std::size_t frame = 0;
   backend->on_update = [&](ActorId a) {
-    if (script.frames[frame][a] == Kind::UpdateThrows) throw std::runtime_error("update refused");
+    if (script.frames[frame][a.index()] == Kind::UpdateThrows) throw std::runtime_error("update refused");
   };
   backend->on_distance = [&](ActorId, ActorId b, DistanceResult& r) {
-    const std::size_t h = b - 1;
+    const std::size_t h = b.index() - 1;
     switch (script.answers[frame][h]) {
       case Answer::Distance: r.found = true; r.minimum.distance = script.distance[frame][h]; break;
       case Answer::NotFound: r.found = false; break;

@@ -48,16 +48,16 @@ std::unique_ptr<ProximityBackend> AnalyticBackend::clone() const {
 }
 
 void AnalyticBackend::onActorAdded(ActorId id) {
-  if (state_.size() <= id) state_.resize(id + 1);
+  if (state_.size() <= id.index()) state_.resize(id.index() + 1);
   const std::size_t n = actor(id).capsules.size();
-  state_[id].set.reserve(n);
+  state_[id.index()].set.reserve(n);
   const std::size_t padded = (n + kLanes - 1) / kLanes * kLanes;
   if (values_.size() < padded) values_.resize(padded);
   if (slots_.size() < padded) slots_.resize(padded);
   rebuild(id);
 }
 
-void AnalyticBackend::onActorRemoved(ActorId id) { state_[id] = ActorState{}; }
+void AnalyticBackend::onActorRemoved(ActorId id) { state_[id.index()] = ActorState{}; }
 
 void AnalyticBackend::onActorUpdated(ActorId id) { rebuild(id); }
 
@@ -66,7 +66,7 @@ void AnalyticBackend::onLinkEnabledChanged(ActorId id, std::uint32_t) { rebuild(
 void AnalyticBackend::rebuild(ActorId id) {
   if (mode_ == AnalyticMode::Scalar) return;  // the scalar loop reads the capsules directly
   const Actor& a = actor(id);
-  state_[id].set.assign(a.capsules, a.enabled, *kernels_);
+  state_[id.index()].set.assign(a.capsules, a.enabled, *kernels_);
 }
 
 PairDistance AnalyticBackend::exactPair(ActorId a, std::uint32_t i, ActorId b,
@@ -99,8 +99,8 @@ void AnalyticBackend::computeDistance(ActorId a, ActorId b, const DistanceReques
   // Every pair needs its witnesses anyway: the kernel would only add work.
   if (mode_ == AnalyticMode::Scalar || per_pair_all) return scalarQuery(a, b, request, result);
 
-  const analytic::CapsuleSet& sa = state_[a].set;
-  const analytic::CapsuleSet& sb = state_[b].set;
+  const analytic::CapsuleSet& sa = state_[a.index()].set;
+  const analytic::CapsuleSet& sb = state_[b.index()].set;
   const analytic::CapsuleSetView va = sa.view();
   const analytic::CapsuleSetView vb = sb.view();
   const bool prune = mode_ == AnalyticMode::Pruned;
@@ -116,11 +116,11 @@ void AnalyticBackend::computeDistance(ActorId a, ActorId b, const DistanceReques
       q.bound = bound;
       q.prune = prune;
       q.scratch = values_.data();
-      std::vector<ActorState::LastPair>& last = state_[a].last;
-      if (prune && b < last.size() && last[b].link_a != kNoSlot) {
+      std::vector<ActorState::LastPair>& last = state_[a.index()].last;
+      if (prune && b.index() < last.size() && last[b.index()].link_a != kNoSlot) {
         // The links may have been disabled since: their slot is then kNoSlot (no seed).
-        q.seed_a = sa.slot(last[b].link_a);
-        q.seed_b = sb.slot(last[b].link_b);
+        q.seed_a = sa.slot(last[b.index()].link_a);
+        q.seed_b = sb.slot(last[b.index()].link_b);
       }
       analytic::MinimumAnswer ans;
       kernels_->minimum(va, vb, q, ans);
@@ -130,8 +130,8 @@ void AnalyticBackend::computeDistance(ActorId a, ActorId b, const DistanceReques
         const std::uint32_t j = sb.link(ans.b);
         acc.add(exactPair(a, i, b, j));
         if (prune) {
-          if (last.size() <= b) last.resize(b + 1);  // once per new actor pair
-          last[b] = {i, j};
+          if (last.size() <= b.index()) last.resize(b.index() + 1);  // once per new actor pair
+          last[b.index()] = {i, j};
         }
       }
       break;

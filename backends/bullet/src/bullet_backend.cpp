@@ -155,8 +155,8 @@ struct BulletBackend::Impl {
   }
 
   BtActor& get(ActorId id) {
-    if (actors.size() <= id) actors.resize(id + 1);
-    return actors[id];
+    if (actors.size() <= id.index()) actors.resize(id.index() + 1);
+    return actors[id.index()];
   }
 
   void add(ActorId id, const std::vector<int>& counts) {
@@ -177,7 +177,7 @@ struct BulletBackend::Impl {
       auto shape = std::make_unique<btSphereShape>(0.0);
       auto object = std::make_unique<btCollisionObject>();
       object->setCollisionShape(shape.get());
-      object->setUserIndex(static_cast<int>(id));
+      object->setUserIndex(static_cast<int>(id.value));
       object->setUserIndex2(static_cast<int>(s));
       world->addCollisionObject(object.get());
       a.shapes.push_back(std::move(shape));
@@ -240,7 +240,8 @@ BulletBackend::BulletBackend(BulletOptions options) : options_(std::move(options
 BulletBackend::BulletBackend(const BulletBackend& other)
     : ProximityBackend(other), options_(other.options_), impl_(std::make_unique<Impl>()) {
   // Bullet objects are not copyable: rebuild them from the copied state.
-  for (ActorId id = 0; id < other.impl_->actors.size(); ++id) {
+  for (std::uint32_t i = 0; i < other.impl_->actors.size(); ++i) {
+    const ActorId id(i);
     if (!hasActor(id)) continue;
     onActorAdded(id);
     onActorUpdated(id);
@@ -256,18 +257,18 @@ std::unique_ptr<ProximityBackend> BulletBackend::clone() const {
 
 std::size_t BulletBackend::sphereCount(ActorId id) const {
   actor(id);
-  return impl_->actors[id].centres.size();
+  return impl_->actors[id.index()].centres.size();
 }
 
 int BulletBackend::sphereCount(ActorId id, std::uint32_t link) const {
   linkName(id, link);  // validates
-  const BtActor& a = impl_->actors[id];
+  const BtActor& a = impl_->actors[id.index()];
   return static_cast<int>(a.link_first[link + 1] - a.link_first[link]);
 }
 
 double BulletBackend::coveringExcess(ActorId id, std::uint32_t link) const {
   linkName(id, link);  // validates
-  return impl_->actors[id].link_excess[link];
+  return impl_->actors[id.index()].link_excess[link];
 }
 
 // Spheres per link: a link that carries its mesh and has mesh-fitted spheres in the model uses
@@ -341,8 +342,8 @@ void BulletBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest&
 
   impl_->scratch.assign(na * nb, LinkPairBest{});
   CandidatePairs::Query query;
-  query.a = static_cast<int>(a);
-  query.b = static_cast<int>(b);
+  query.a = static_cast<int>(a.value);
+  query.b = static_cast<int>(b.value);
   query.enabled_a = A.enabled.data();
   query.enabled_b = B.enabled.data();
   query.link_a = &ba.sphere_link;

@@ -31,7 +31,7 @@ class LinkObject final : public fcl::CollisionObjectd {
 };
 
 struct LinkTag {
-  ActorId actor = 0;
+  ActorId actor{};
   std::uint32_t link = 0;
 };
 
@@ -84,8 +84,8 @@ struct FclBackend::Impl {
   std::vector<std::vector<LastPair>> last;
 
   FclActor& get(ActorId id) {
-    if (actors.size() <= id) actors.resize(id + 1);
-    return actors[id];
+    if (actors.size() <= id.index()) actors.resize(id.index() + 1);
+    return actors[id.index()];
   }
 
   void add(ActorId id, std::size_t link_count, FclMode mode) {
@@ -216,7 +216,8 @@ FclBackend::FclBackend(FclMode mode, FclTuning tuning)
 FclBackend::FclBackend(const FclBackend& other)
     : ProximityBackend(other), mode_(other.mode_), tuning_(other.tuning_), impl_(std::make_unique<Impl>()) {
   // FCL objects are not copyable: rebuild them from the copied state.
-  for (ActorId id = 0; id < other.impl_->actors.size(); ++id) {
+  for (std::uint32_t i = 0; i < other.impl_->actors.size(); ++i) {
+    const ActorId id(i);
     if (!hasActor(id)) continue;
     impl_->add(id, linkCount(id), mode_);
     onActorUpdated(id);
@@ -262,9 +263,9 @@ void FclBackend::computeDistance(ActorId a, ActorId b, const DistanceRequest& re
   Impl::LastPair* last = nullptr;
   std::uint32_t skip_i = Impl::kNoLink, skip_j = Impl::kNoLink;
   if (two_pass && tuning_.coherence_seed) {
-    if (impl_->last.size() <= a) impl_->last.resize(a + 1);  // once per new actor pair
-    if (impl_->last[a].size() <= b) impl_->last[a].resize(b + 1);
-    last = &impl_->last[a][b];
+    if (impl_->last.size() <= a.index()) impl_->last.resize(a.index() + 1);  // once per new actor pair
+    if (impl_->last[a.index()].size() <= b.index()) impl_->last[a.index()].resize(b.index() + 1);
+    last = &impl_->last[a.index()][b.index()];
     const std::uint32_t i = last->i, j = last->j;
     if (i < A.capsules.size() && j < B.capsules.size() && A.enabled[i] && B.enabled[j]) {
       const double v = fclValue(fa.links[i], A.capsules[i], fb.links[j], B.capsules[j]);

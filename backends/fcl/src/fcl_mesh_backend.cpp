@@ -237,8 +237,8 @@ struct FclMeshBackend::Impl {
   std::vector<Candidate> candidates;  // scratch, capacity kept
 
   MeshActor& get(ActorId id) {
-    if (actors.size() <= id) actors.resize(id + 1);
-    return actors[id];
+    if (actors.size() <= id.index()) actors.resize(id.index() + 1);
+    return actors[id.index()];
   }
 };
 
@@ -247,7 +247,8 @@ FclMeshBackend::FclMeshBackend() : impl_(std::make_unique<Impl>()) {}
 FclMeshBackend::FclMeshBackend(const FclMeshBackend& other)
     : ProximityBackend(other), impl_(std::make_unique<Impl>()) {
   // FCL objects are not copyable: rebuild them (and the BVH models) from the copied state.
-  for (ActorId id = 0; id < other.impl_->actors.size(); ++id) {
+  for (std::uint32_t i = 0; i < other.impl_->actors.size(); ++i) {
+    const ActorId id(i);
     if (!hasActor(id)) continue;
     onActorAdded(id);
     for (std::uint32_t l = 0; l < linkCount(id); ++l)

@@ -9,6 +9,7 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <span>
@@ -22,13 +23,23 @@
 
 namespace hriprox {
 
-using ActorId = std::uint32_t;
+// An actor of a backend, as addActor() returned it. A type of its own (like RobotId), so that
+// a link index, a RobotId or a count given in its place does not compile; value is the actor's
+// index in the backend (actors are never renumbered, and a removed actor's id is not reused).
+struct ActorId {
+  std::uint32_t value = 0;
+  constexpr ActorId() = default;
+  constexpr explicit ActorId(std::uint32_t v) : value(v) {}
+  constexpr std::size_t index() const { return value; }
+  friend constexpr bool operator==(ActorId, ActorId) = default;
+  friend constexpr auto operator<=>(ActorId, ActorId) = default;
+};
 // A link of an actor: its index in the actor's link list, as registered (addActor). The one
 // link index type of the interface and of ProximityService.
 using LinkIndex = std::uint32_t;
 
 struct LinkRef {
-  ActorId actor = 0;
+  ActorId actor{};
   LinkIndex link = 0;
 };
 
@@ -217,3 +228,8 @@ class ProximityBackend {
 };
 
 }  // namespace hriprox
+
+template <>
+struct std::hash<hriprox::ActorId> {
+  std::size_t operator()(hriprox::ActorId id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
+};

@@ -226,7 +226,7 @@ class ProximityService {
   std::vector<Robot> robots_;
   std::vector<Human> humans_;
   std::vector<Obstacle> obstacles_;
-  ActorId obstacle_actor_ = 0;
+  ActorId obstacle_actor_{};
   bool has_obstacle_actor_ = false;
   std::uint64_t layout_ = 0;  // changes whenever objects are added or removed
   DistanceResult scratch_;

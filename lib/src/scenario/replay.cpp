@@ -38,7 +38,7 @@ struct ReplayEngine::Impl {
   struct ActorState {
     explicit ActorState(ActorTracker t) : tracker(std::move(t)) {}
     ActorTracker tracker;
-    ActorId id = 0;
+    ActorId id{};
     std::vector<double> q;
     std::vector<double> prev_q;  // last accepted measured coordinates
     double prev_time = kNaN;

@@ -240,7 +240,7 @@ TEST_P(BackendConformance, StatesItsContract) {
   EXPECT_TRUE(stated.relative >= 0.0 && stated.absolute >= 0.0);
   const ActorId r = backend_->addActor("robot", conformance::robotLinks());
   EXPECT_GE(backend_->primitiveCount(r), 1u);
-  EXPECT_THROW(backend_->primitiveCount(r + 77), InputError);
+  EXPECT_THROW(backend_->primitiveCount(ActorId(r.value + 77)), InputError);
   EXPECT_THROW(backend_->linkSlack(r, 8), InputError);
   if (exact()) {
     for (std::uint32_t l = 0; l < 8; ++l) EXPECT_EQ(backend_->linkSlack(r, l), 0.0);
@@ -310,7 +310,7 @@ TEST_P(BackendConformance, ZeroLengthSegments) {
 }
 
 TEST_P(BackendConformance, RandomHumanRobotScenes) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(2024);
   for (int frame = 0; frame < 150; ++frame) {
@@ -321,7 +321,7 @@ TEST_P(BackendConformance, RandomHumanRobotScenes) {
 }
 
 TEST_P(BackendConformance, PerPairAndPerLinkRequests) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(99);
   for (int frame = 0; frame < 20; ++frame) {
@@ -403,7 +403,7 @@ TEST_P(BackendConformance, RandomOverlappingPairs) {
 }
 
 TEST_P(BackendConformance, DisabledLinksTakeNoPart) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(11);
   const HumanRobotFrame f = randomHumanRobotFrame(rng);
@@ -443,7 +443,7 @@ TEST_P(BackendConformance, DisabledLinksTakeNoPart) {
 }
 
 TEST_P(BackendConformance, RemovedAndReRegisteredActors) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(12);
   const HumanRobotFrame f = randomHumanRobotFrame(rng);
@@ -504,7 +504,7 @@ TEST_P(BackendConformance, BadInputIsRefused) {
   const std::array<std::string, 2> twice{"a", "a"};
   EXPECT_THROW(backend_->addActor("twice", twice), InputError);
   DistanceResult res;
-  EXPECT_THROW(backend_->distance(robot, robot + 77, {}, res), InputError);
+  EXPECT_THROW(backend_->distance(robot, ActorId(robot.value + 77), {}, res), InputError);
   EXPECT_THROW(backend_->distance(robot, robot, {}, res), InputError);
   const ActorId other = backend_->addActor("other", conformance::robotLinks());
   EXPECT_THROW(backend_->distance(robot, other, {QueryType::Minimum, std::nan("")}, res), InputError);
@@ -545,7 +545,7 @@ TEST_P(BackendConformance, BadInputIsRefused) {
 }
 
 TEST_P(BackendConformance, MaxDistanceCulls) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(13);
   const HumanRobotFrame f = randomHumanRobotFrame(rng);
@@ -565,7 +565,7 @@ TEST_P(BackendConformance, MaxDistanceCulls) {
 }
 
 TEST_P(BackendConformance, CloneIsIndependent) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(14);
   const HumanRobotFrame f1 = randomHumanRobotFrame(rng), f2 = randomHumanRobotFrame(rng);
@@ -588,7 +588,7 @@ TEST_P(BackendConformance, CloneIsIndependent) {
 }
 
 TEST_P(BackendConformance, CountsPairTests) {
-  ActorId h = 0, r = 0;
+  ActorId h{}, r{};
   addHumanRobot(h, r);
   std::mt19937_64 rng(15);
   update(h, r, randomHumanRobotFrame(rng));
