@@ -1,3 +1,6 @@
+// How (the contract is in analytic_backend.hpp): Minimum queries run a SIMD batch kernel over
+// the enabled links (lower-bound pruning, last frame's closest pair first), then the exact
+// scalar routine on the winning pair for witness points and normal.
 #include "hriprox/analytic/analytic_backend.hpp"
 
 #include <limits>

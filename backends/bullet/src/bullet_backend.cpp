@@ -1,5 +1,22 @@
 #include "hriprox/bullet/bullet_backend.hpp"
 
+// How Bullet is used, and why (the contract is in bullet_backend.hpp):
+// - Links against the double-precision build; the constructor refuses a build whose headers
+//   and library disagree on the precision (std::runtime_error).
+// - Separate btSphereShape objects (a btMultiSphereShape is the convex hull of its spheres,
+//   not their union; sphere margins are their radii, so no convex margin distorts anything).
+// - Query: every sphere's broad-phase AABB is its exact box fattened by m/2 on each side, so
+//   every sphere pair closer than m is an overlapping pair of the btDbvtBroadphase (deferred
+//   pair search). The broad phase hands every overlapping pair to the overlap filter callback,
+//   which keeps the pairs between the two actors in a reused list and admits none into the
+//   pair cache (nothing is stored, hashed or revisited). Bullet's narrow phase then measures
+//   each listed pair: btCollisionWorld::contactPairTest runs the dispatcher's sphere–sphere
+//   algorithm in closest-point mode with the threshold m, so separated pairs are reported too
+//   (the default contact thresholds, which would drop them, play no part). If the best found
+//   lies beyond m (or none was found) m is raised (to the best found, or doubled) and the pass
+//   repeated, so the answer is the true sphere-set minimum. m starts from the previous answer.
+// - pair_tests counts the sphere pairs Bullet's narrow phase measured (all passes).
+
 #include <btBulletCollisionCommon.h>
 
 #include <algorithm>

@@ -1,5 +1,25 @@
 #include "hriprox/fcl/fcl_backend.hpp"
 
+// How the FCL results are used, and why (the contract is in fcl_backend.hpp) (FCL 0.7.0 as Debian ships it; the issue numbers are
+// those of github.com/flexible-collision-library/fcl):
+// - enable_signed_distance stays off: on, the libccd solver replaces the exact capsule routine
+//   by an iterative GJK/EPA one (FCL #294, #337), and the independent solver aborts on
+//   overlapping capsules (FCL #541, #584).
+//   Off, FCL's capsule–capsule routine returns the true negative distance when they overlap.
+// - FCL's sphere–sphere and sphere–capsule routines return exactly −1 (and no witness points)
+//   whenever the shapes touch or overlap (the comment in FCL's narrowphase/detail/
+//   primitive_shape_algorithm/sphere_capsule-inl.h says so). For those pairs the backend computes the signed
+//   distance itself with the exact formula |core_a − core_b| − r_a − r_b (hriprox's closed-form
+//   kernel); separated sphere pairs keep FCL's answer.
+// - A fresh fcl::DistanceResultd per pair: a reused one keeps its old minimum.
+// - Link AABBs are set tight (min/max of the end points ± radius) after every pose change,
+//   instead of FCL's rotation-invariant cube, so the broad phase prunes more; the managers are
+//   then refitted with update().
+// s and t are recovered by projecting FCL's witness points on the capsule axes (exact: the
+// witness point of a capsule projects onto its core's closest point); the normal is the unit
+// vector between those core points.
+//
+
 #include <algorithm>
 #include <cmath>
 #include <fcl/broadphase/broadphase_dynamic_AABB_tree.h>

@@ -1,6 +1,15 @@
-// The analytic SSL backend: exact capsule–capsule signed distances. Minimum queries run a
-// SIMD batch kernel over the enabled links (lower-bound pruning, last frame's closest pair
-// first), then the exact scalar routine on the winning pair for witness points and normal.
+// The analytic SSL backend ("analytic", "analytic_bruteforce", "analytic_scalar"): capsule–
+// capsule signed distances in closed form (hriprox::signedDistance), no outside library.
+//
+// Contract (accuracy(): exact within 1e-14 of the scene scale, in every mode):
+// - The signed distance of the capsules, negative (their depth) where they overlap; worst
+//   measured against the GMP reference 7e-16 of the scale, degenerate classes included.
+// - Pruned and BruteForce give the same answers bit for bit; their batch kernel equals the
+//   scalar routine of Scalar to 9e-16.
+// - Metres, world frame. PairDistance: witness points on the two dynamic surfaces, s and t the
+//   axis parameters of the closest core points, normal from a to b (normal_defined false where
+//   the cores meet).
+// - Not thread-safe (as every backend): one instance per thread, made by clone().
 #pragma once
 
 #include <cstdint>
@@ -30,9 +39,7 @@ class AnalyticBackend final : public ProximityBackend {
 
   std::string_view name() const override;
   std::unique_ptr<ProximityBackend> clone() const override;
-  // Exact: within 1e-14 of the scene scale in every mode (worst measured against the GMP
-  // reference: 7e-16, degenerate classes included; the batch kernel equals the scalar routine
-  // to 9e-16).
+  // Exact within 1e-14 of the scene scale (see the top of this file).
   Accuracy accuracy() const override { return Accuracy::exact(1e-14); }
   AnalyticMode mode() const { return mode_; }
   analytic::SimdPath simdPath() const;

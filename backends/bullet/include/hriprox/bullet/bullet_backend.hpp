@@ -1,14 +1,25 @@
-// The Bullet sphere-set backend: each capsule is covered by k spheres (btSphereShape objects in
-// a btCollisionWorld with a btDbvtBroadphase), and the distance is the smallest sphere–sphere
-// signed distance between the actors. Conservative: for capsules apart it is never larger than
-// the capsule distance; for overlapping capsules it is an overlap (<= 0), though its depth is
-// the deepest sphere pair's and may be shallower than the capsules'; and it is below the
-// capsule distance by at most the two links' covering excess (coveringExcess()).
-// A link that carries its mesh (setLinkMesh) and whose sphere-set model lists mesh-fitted
-// spheres for it (link_spheres) uses those instead, as many as are listed, placed by the link
-// pose and inflated by the link's motion term (capsule radius − surface radius): then the
-// sphere distance is conservative against the mesh, below it by at most the model's stated
-// excess. Giving or removing such a mesh rebuilds the actor's spheres (sphereCount changes).
+// The Bullet sphere-set backend ("bullet", "bullet_2380", "bullet_1886"): each link is a set
+// of spheres measured by Bullet 3 (its double-precision build): k equal spheres covering the
+// link's capsule (hriprox/volume/sphere_covering.hpp), or, for a link that carries its mesh
+// (setLinkMesh) and whose sphere-set model lists mesh-fitted spheres for it (link_spheres),
+// those spheres, placed by the link pose and inflated by the link's motion term (capsule
+// radius − surface radius).
+//
+// Contract (accuracy(): conservative within 1e-12 of the scene scale, with each link's
+// covering excess as its slack, linkSlack() = coveringExcess()):
+// - Capsules apart: the distance is never larger than the capsule distance, and below it by
+//   at most the two links' covering excesses.
+// - Capsules overlapping: an overlap (<= 0); its depth is the deepest sphere pair's and may be
+//   shallower than the capsules'.
+// - A link on its mesh-fitted spheres: conservative against the mesh, below it by at most the
+//   model's stated excess (its slack against the capsule is +inf). Giving or removing such a
+//   mesh rebuilds the actor's spheres (sphereCount changes).
+// - Metres, world frame. PairDistance: witness points on the two closest spheres, normal
+//   between their centres, s and t the axis parameters of those centres on their capsules;
+//   pair_tests counts the sphere pairs Bullet's narrow phase measured.
+// - Not thread-safe (as every backend): one instance per thread, made by clone().
+// The constructor throws std::runtime_error for a Bullet build whose headers and library
+// disagree on the precision.
 #pragma once
 
 #include <memory>
@@ -27,24 +38,6 @@ struct BulletOptions {
   std::optional<SphereSetModel> model;  // per-link counts (models/spheres/*.yaml), optional
 };
 
-// How Bullet is used, and why:
-// - Links against the double-precision build; the constructor refuses a build whose headers
-//   and library disagree on the precision (std::runtime_error).
-// - Separate btSphereShape objects (a btMultiSphereShape is the convex hull of its spheres,
-//   not their union; sphere margins are their radii, so no convex margin distorts anything).
-// - Query: every sphere's broad-phase AABB is its exact box fattened by m/2 on each side, so
-//   every sphere pair closer than m is an overlapping pair of the btDbvtBroadphase (deferred
-//   pair search). The broad phase hands every overlapping pair to the overlap filter callback,
-//   which keeps the pairs between the two actors in a reused list and admits none into the
-//   pair cache (nothing is stored, hashed or revisited). Bullet's narrow phase then measures
-//   each listed pair: btCollisionWorld::contactPairTest runs the dispatcher's sphere–sphere
-//   algorithm in closest-point mode with the threshold m, so separated pairs are reported too
-//   (the default contact thresholds, which would drop them, play no part). If the best found
-//   lies beyond m (or none was found) m is raised (to the best found, or doubled) and the pass
-//   repeated, so the answer is the true sphere-set minimum. m starts from the previous answer.
-// - pair_tests counts the sphere pairs Bullet's narrow phase measured (all passes).
-// - PairDistance: witness points on the two spheres, normal between their centres, s and t the
-//   axis parameters of the two sphere centres on their capsules.
 class BulletBackend final : public ProximityBackend {
  public:
   explicit BulletBackend(BulletOptions options = {});
