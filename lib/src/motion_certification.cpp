@@ -12,7 +12,7 @@
 namespace hriprox {
 
 void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
-                      std::vector<unsigned char>& moves, std::vector<JointSource>& sources) {
+                      std::vector<unsigned char>& moves, std::vector<JointMotion>& joint_motions) {
   const auto& nodes = s.nodes();
   const auto& bones = s.bones();
   const std::size_t nn = nodes.size(), nb = bones.size();
@@ -37,17 +37,17 @@ void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
       moves[nodes[m].parent * nb + k] = 1;
     }
   }
-  sources.clear();
+  joint_motions.clear();
   for (std::size_t m = 0; m < nn; ++m) {
     const Node& n = nodes[m];
     if (n.mimic.coordinate >= 0) {
-      sources.push_back({static_cast<int>(m), n.mimic.coordinate, n.mimic.multiplier,
+      joint_motions.push_back({static_cast<int>(m), n.mimic.coordinate, n.mimic.multiplier,
                          n.joint.type == JointType::Prismatic});
       continue;
     }
     const int count = coordinateCount(n.joint.type);
     for (int c = 0; c < count; ++c)
-      sources.push_back({static_cast<int>(m), n.first_coordinate + c, 1.0,
+      joint_motions.push_back({static_cast<int>(m), n.first_coordinate + c, 1.0,
                          n.joint.type == JointType::Prismatic ||
                              (n.joint.type == JointType::Free && c < 3)});
   }
@@ -70,7 +70,7 @@ MotionCheck ProximityService::checkMotion(RobotId id, std::span<const double> fr
   // between them change their relative pose.
   std::fill(r.node_rot.begin(), r.node_rot.end(), 0.0);
   std::fill(r.node_trans.begin(), r.node_trans.end(), 0.0);
-  for (const JointSource& j : r.sources) {
+  for (const JointMotion& j : r.joint_motions) {
     const double change = std::abs(j.multiplier * (to[j.coordinate] - from[j.coordinate]));
     (j.translation ? r.node_trans : r.node_rot)[j.node] += change;
   }

@@ -168,7 +168,7 @@ RobotId ProximityService::addRobot(std::string name, std::shared_ptr<const Skele
   r.poses.resize(s.nodes().size());
   r.capsules.resize(n);
   r.query_capsules.resize(n);
-  buildMotionModel(s, r.reach_rot, r.moves, r.sources);
+  buildMotionModel(s, r.reach_rot, r.moves, r.joint_motions);
   r.q_motion.resize(s.coordinateCount());
   r.node_rot.resize(s.nodes().size());
   r.node_trans.resize(s.nodes().size());

@@ -19,7 +19,9 @@ namespace hriprox {
 // by their distance from the axis (revolute) or from the joint (Euler angles: |ω| <= Σ|q̇_k|,
 // each column of the rate matrix being a unit axis), and the points of bones further down by
 // at most the chain length to them; a translation moves every point of the subtree by 1.
-struct JointSource {
+// A JointMotion: coordinate `coordinate` (times `multiplier`, for a mimic joint) turns or
+// moves node `node`.
+struct JointMotion {
   int node = 0;
   int coordinate = 0;
   double multiplier = 1.0;
@@ -28,7 +30,7 @@ struct JointSource {
 
 // The speed model of skeleton s: reach_rot and moves are [node * bones + bone].
 void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
-                      std::vector<unsigned char>& moves, std::vector<JointSource>& sources);
+                      std::vector<unsigned char>& moves, std::vector<JointMotion>& joint_motions);
 
 struct ProximityService::Robot {
   std::string name;
@@ -49,7 +51,7 @@ struct ProximityService::Robot {
   // checkMotion: the speed model (see buildMotionModel) and its scratch.
   std::vector<double> reach_rot;        // [node * bones + bone]
   std::vector<unsigned char> moves;     // [node * bones + bone]: the joint moves the bone
-  std::vector<JointSource> sources;
+  std::vector<JointMotion> joint_motions;
   std::vector<double> q_motion, node_rot, node_trans, link_speed, pair_speed;
   bool backend_current = true;  // the backend holds `capsules`, not those of a query
 };
