@@ -1,10 +1,12 @@
-// Summaries of a replay: stop intervals, timing statistics, minimum distance (from the
-// summary the engine keeps frame by frame, ReplaySummary), and exact timing of kept frames.
+// Summaries of a replay: the summary the engine keeps frame by frame (ReplaySummary, filled by
+// ReplayEngine::Impl::summarize), and from it stop intervals, timing statistics, minimum
+// distance, and exact timing of kept frames.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 
 #include "hriprox/scenario/replay.hpp"
+#include "replay_impl.hpp"
 
 namespace hriprox::scenario {
 
@@ -70,6 +72,40 @@ double minimumDistance(const ReplayResult& result, std::size_t monitor) {
 double meanPairTests(const ReplayResult& result) {
   if (result.summary.frames == 0) return 0.0;
   return static_cast<double>(result.summary.pair_tests) / static_cast<double>(result.summary.frames);
+}
+
+// The current frame into the summary; what stopIntervals and writeSummaryJson computed from
+// every kept frame, one frame at a time.
+void ReplayEngine::Impl::summarize() {
+  ReplaySummary& s = result.summary;
+  const double t = view.record.time;
+  ++s.frames;
+  s.last_time = t;
+  for (std::size_t k = 0; k < frame_monitors.size(); ++k) {
+    const MonitorRecord& rec = frame_monitors[k];
+    MonitorSummary& ms = s.monitors[k];
+    const bool stopped = !ms.stops.empty() && ms.stops.back().open;
+    if (rec.state == MonitorState::Stop && !stopped) {
+      ms.stops.push_back({t, t, rec.reason, true});
+    } else if (rec.state == MonitorState::Run && stopped) {
+      ms.stops.back().end = t;
+      ms.stops.back().open = false;
+    } else if (stopped) {
+      ms.stops.back().end = t;  // still stopped: the interval reaches the last frame so far
+    }
+    // The first frame with the smallest finite distance (a NaN is no distance).
+    if (std::isfinite(rec.distance) && !(rec.distance >= ms.minimum_distance)) {
+      ms.minimum_distance = rec.distance;
+      ms.minimum_time = t;
+      ms.minimum_link_a = rec.link_a;
+      ms.minimum_link_b = rec.link_b;
+    }
+  }
+  s.pair_tests += view.record.pair_tests;
+  s.wall.add(view.record.frame_seconds);
+  s.cpu.add(view.record.frame_cpu_seconds);
+  s.query.add(view.record.query_seconds);
+  for (std::size_t a = 0; a < frame_inputs.size(); ++a) ++s.inputs[a][static_cast<std::size_t>(frame_inputs[a])];
 }
 
 }  // namespace hriprox::scenario
