@@ -364,6 +364,15 @@ TEST(Urdf, JointsThatDoNotFormATreeAreRefused) {
                                     joint("ca", "c", "a") + " -->\n</robot>\n",
                                 "ok.urdf", quietOptions());
   EXPECT_EQ(ok.nodes().size(), 3u);
+  // An unterminated "<?xml …>" (TinyXML takes it) used to end the check: the self-parented
+  // joint behind it reached urdfdom, which leaked (found by fuzz_urdf). Each unterminated
+  // construct is an error at its line now.
+  e = urdfError("<?xml version=\"1.0\">\n" + links + joint("self", "b", "b") + "</robot>\n");
+  EXPECT_EQ(e.line(), 1);
+  EXPECT_NE(std::string(e.what()).find("ends with '?>'"), std::string::npos) << e.what();
+  e = urdfError(links + "<!-- never closed\n</robot>\n");
+  EXPECT_EQ(e.line(), 3);
+  EXPECT_NE(std::string(e.what()).find("ends with '-->'"), std::string::npos) << e.what();
 }
 
 }  // namespace

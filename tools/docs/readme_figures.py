@@ -15,6 +15,7 @@ The result files (paths relative to the repository root):
   docs/results/compare_assembly.json   hriprox compare --json on the assembly task
   docs/results/demo.txt                the comparison ./tools/dev demo prints (out/demo/demo.txt)
   models/spheres/*.yaml                the sphere models hriprox spheres writes
+  tests/fuzz/last_run.md               the fuzz runs tools/dev fuzz --report records
   bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below), through the
                                        templates docs/templates/NAME.md: each {{KIND:ARG…}} in
                                        them becomes a figure of a run (see placeholder())
@@ -301,6 +302,19 @@ def sphere_models():
     return rows
 
 
+def fuzz_runs():
+    """The reader targets' last recorded runs, from tests/fuzz/last_run.md (tools/dev fuzz --report)."""
+    with open(os.path.join(ROOT, "tests", "fuzz", "last_run.md")) as f:
+        cells = [[c.strip() for c in l.strip().strip("|").split("|")] for l in f if l.startswith("| fuzz_")]
+    rows = ["| target | date (UTC) | seconds × workers | executions | per CPU second | CPU share | load | findings |",
+            "|---|---|---|---|---|---|---|---|"]
+    for target, date, seconds, workers, execs, _, cpu, per_cpu, load, findings, _machine in cells:
+        share = float(cpu) / (float(seconds) * float(workers))
+        rows.append(f"| `{target}` | {date} | {seconds} × {workers} | {int(execs):,} | {int(per_cpu):,} | "
+                    f"{fixed(share * 100)} % | {load} | {findings} |".replace(",", " "))
+    return rows
+
+
 PYTHON_CALLS = {  # python_bench.py's labels -> the call as the README writes it
     "clearance, distances only (N = 4096)": "`clearance(robot, Q, details=False)`, N = 4096",
     "clearance, all details (N = 4096)": "`clearance(robot, Q)` (all details), N = 4096",
@@ -351,6 +365,7 @@ BLOCKS = {
     "bench_readers": bench_readers,
     "python_bench": python_bench,
     "sphere_models": sphere_models,
+    "fuzz_runs": fuzz_runs,
 }
 TEMPLATES = os.path.join(ROOT, "docs", "templates")
 for _t in sorted(os.listdir(TEMPLATES)) if os.path.isdir(TEMPLATES) else []:

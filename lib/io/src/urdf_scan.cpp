@@ -107,20 +107,28 @@ ElementLines scan(std::string_view s, const std::string& source) {
     if (lt == std::string_view::npos) break;
     at.moveTo(lt);
     const std::string_view rest = s.substr(lt);
+    // An unterminated comment, CDATA section, declaration or processing instruction is refused
+    // here: stopping the scan instead would hand urdfdom a file whose joints were never checked,
+    // and TinyXML takes "<?xml …>" without its '?' (a fuzzer found urdfdom leaking on one with
+    // a self-parented joint behind it).
+    const auto skipPast = [&](std::size_t from, std::string_view end, const char* what) {
+      if (!skipTo(from, end))
+        throw InputError(source, at.line(), what, "one that ends with '" + std::string(end) + "'");
+    };
     if (rest.starts_with("<!--")) {
-      if (!skipTo(lt + 4, "-->")) break;
+      skipPast(lt + 4, "-->", "<!-- comment");
       continue;
     }
     if (rest.starts_with("<![CDATA[")) {
-      if (!skipTo(lt + 9, "]]>")) break;
+      skipPast(lt + 9, "]]>", "<![CDATA[ section");
       continue;
     }
     if (rest.starts_with("<?")) {
-      if (!skipTo(lt + 2, "?>")) break;
+      skipPast(lt + 2, "?>", "<? declaration");
       continue;
     }
     if (rest.starts_with("<!")) {
-      if (!skipTo(lt + 2, ">")) break;
+      skipPast(lt + 2, ">", "<! declaration");
       continue;
     }
     if (rest.starts_with("</")) {
