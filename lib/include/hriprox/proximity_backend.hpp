@@ -19,6 +19,7 @@
 
 #include "hriprox/geometry.hpp"
 #include "hriprox/signed_distance.hpp"
+#include "hriprox/strong_id.hpp"
 #include "hriprox/volume/triangle_mesh.hpp"
 
 namespace hriprox {
@@ -26,14 +27,7 @@ namespace hriprox {
 // An actor of a backend, as addActor() returned it. A type of its own (like RobotId), so that
 // a link index, a RobotId or a count given in its place does not compile; value is the actor's
 // index in the backend (actors are never renumbered, and a removed actor's id is not reused).
-struct ActorId {
-  std::uint32_t value = 0;
-  constexpr ActorId() = default;
-  constexpr explicit ActorId(std::uint32_t v) : value(v) {}
-  constexpr std::size_t index() const { return value; }
-  friend constexpr bool operator==(ActorId, ActorId) = default;
-  friend constexpr auto operator<=>(ActorId, ActorId) = default;
-};
+using ActorId = StrongId<struct ActorIdTag>;
 // A link of an actor: its index in the actor's link list, as registered (addActor). The one
 // link index type of the interface and of ProximityService.
 using LinkIndex = std::uint32_t;
@@ -228,8 +222,3 @@ class ProximityBackend {
 };
 
 }  // namespace hriprox
-
-template <>
-struct std::hash<hriprox::ActorId> {
-  std::size_t operator()(hriprox::ActorId id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
-};

@@ -31,6 +31,7 @@
 #include "hriprox/geometry.hpp"
 #include "hriprox/proximity_backend.hpp"
 #include "hriprox/skeleton.hpp"
+#include "hriprox/strong_id.hpp"
 
 namespace hriprox {
 
@@ -39,14 +40,7 @@ class ActorTracker;
 // A robot of a ProximityService, as addRobot() returned it. A type of its own rather than a
 // number, so that a backend ActorId, a link index or a count given in its place does not
 // compile; value is the robot's index in the service (robots are never renumbered).
-struct RobotId {
-  std::uint32_t value = 0;
-  constexpr RobotId() = default;
-  constexpr explicit RobotId(std::uint32_t v) : value(v) {}
-  constexpr std::size_t index() const { return value; }
-  friend constexpr bool operator==(RobotId, RobotId) = default;
-  friend constexpr auto operator<=>(RobotId, RobotId) = default;
-};
+using RobotId = StrongId<struct RobotIdTag>;
 
 // What the robot's closest pair touches.
 enum class ObjectKind { Robot, Human, Obstacle };
@@ -272,8 +266,3 @@ class SharedScene {
 };
 
 }  // namespace hriprox
-
-template <>
-struct std::hash<hriprox::RobotId> {
-  std::size_t operator()(hriprox::RobotId id) const noexcept { return std::hash<std::uint32_t>{}(id.value); }
-};
