@@ -76,9 +76,14 @@ def volumes_table():
     return rows
 
 
+def fitted_waste(l):
+    """cm³ the link's fitted capsule holds beyond its mesh."""
+    return l["ssl_fitted_cm3"] - l["real_cm3"]
+
+
 def volumes_waste():
     links = table1_links()
-    fitted = sum(l["ssl_fitted_cm3"] - l["real_cm3"] for l in links)
+    fitted = sum(fitted_waste(l) for l in links)
     bone = sum(l["waste_cm3"]["ssl"] for l in links)
     sphere = sum(l["waste_cm3"]["sphere"] for l in links)
     paper_ssl = sum(l["paper"]["ssl_cm3"] - l["paper"]["real_cm3"] for l in links)
@@ -99,14 +104,14 @@ def two_capsules():
             continue
         l = one[key]
         union = x["capsule_m3"] * 1e6  # the union of both capsules where the link has two
-        one_waste += l["ssl_fitted_cm3"] - l["real_cm3"]
+        one_waste += fitted_waste(l)
         if "second_capsule" in x:
             two_waste += union - l["real_cm3"]
             saved = 1.0 - union / l["ssl_fitted_cm3"]
             rows.append(f"| {l['link']} | {fixed(l['real_cm3'])} | {fixed(l['ssl_fitted_cm3'])} | {fixed(union)} | "
                         f"{fixed(saved * 100)} % |")
         else:
-            two_waste += l["ssl_fitted_cm3"] - l["real_cm3"]
+            two_waste += fitted_waste(l)
             rows.append(f"| {l['link']} | {fixed(l['real_cm3'])} | {fixed(l['ssl_fitted_cm3'])} | "
                         f"— (two would save under 10 %) | |")
     rows.append("")

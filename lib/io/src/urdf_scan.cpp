@@ -102,19 +102,18 @@ ElementLines scan(std::string_view s, const std::string& source) {
     at.moveTo(e + end.size());
     return true;
   };
+  // An unterminated comment, CDATA section, declaration or processing instruction is refused:
+  // stopping the scan instead would hand urdfdom a file whose joints were never checked, and
+  // TinyXML takes "<?xml …>" without its '?' (a fuzzer found urdfdom leaking on one with a
+  // self-parented joint behind it).
+  const auto skipPast = [&](std::size_t from, std::string_view end, const char* what) {
+    if (!skipTo(from, end)) throw InputError(source, at.line(), what, "one that ends with '" + std::string(end) + "'");
+  };
   for (;;) {
     const std::size_t lt = s.find('<', at.pos());
     if (lt == std::string_view::npos) break;
     at.moveTo(lt);
     const std::string_view rest = s.substr(lt);
-    // An unterminated comment, CDATA section, declaration or processing instruction is refused
-    // here: stopping the scan instead would hand urdfdom a file whose joints were never checked,
-    // and TinyXML takes "<?xml …>" without its '?' (a fuzzer found urdfdom leaking on one with
-    // a self-parented joint behind it).
-    const auto skipPast = [&](std::size_t from, std::string_view end, const char* what) {
-      if (!skipTo(from, end))
-        throw InputError(source, at.line(), what, "one that ends with '" + std::string(end) + "'");
-    };
     if (rest.starts_with("<!--")) {
       skipPast(lt + 4, "-->", "<!-- comment");
       continue;
