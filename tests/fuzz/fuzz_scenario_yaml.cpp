@@ -5,14 +5,17 @@
 // for the seeds of tests/fuzz/seeds/fuzz_scenario_yaml/, and a cut Boxing_Toes capture (its
 // hierarchy unindented and 10 of its frames over the same 30.7 s), which
 // data:bvh-assimp/Boxing_Toes.bvh finds there through HRIPROX_DATA_DIR. Relative paths resolve
-// against the workspace's scenarios/ folder. Each of these is read again for every input that
-// names it: their size is the floor of an execution's cost.
+// against the workspace's scenarios/ folder. The models an input names are read once per
+// process and kept (ScenarioOptions::load_model; a model that fails to read is read again, so
+// its error is the reader's), which took the target from ~800 to ~N executions a second; the
+// captures and CSV files are read again for every input that names them.
 #include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 
 #include "fuzz_support.hpp"
@@ -107,12 +110,26 @@ const std::string& scenarioDir() {
   return dir;
 }
 
+// The models read so far, by path and packages. A bounded number: the fuzzer makes up paths,
+// and a path it makes up that names a real model (say "../robots/./pa10.yaml") is one more.
+std::shared_ptr<const hriprox::Skeleton> keptModel(const std::string& path, const hriprox::io::LoadOptions& options) {
+  static std::map<std::string, std::shared_ptr<const hriprox::Skeleton>> kept;
+  std::string key = path;
+  for (const auto& [name, dir] : options.packages) key += '\n' + name + '=' + dir;
+  if (const auto it = kept.find(key); it != kept.end()) return it->second;
+  auto skeleton = std::make_shared<const hriprox::Skeleton>(hriprox::io::loadSkeleton(path, options));
+  if (kept.size() >= 64) kept.clear();
+  kept.emplace(std::move(key), skeleton);
+  return skeleton;
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string& dir = scenarioDir();
+  static const hriprox::io::ScenarioOptions options{keptModel};
   return hriprox::fuzz::guarded(data, size, [&](const std::string& text) {
-    const auto sc = hriprox::io::parseScenario(text, "<fuzz>", dir);
+    const auto sc = hriprox::io::parseScenario(text, "<fuzz>", dir, options);
     // An accepted scenario has a frame count the replay can run.
     if (sc->frameCount() == 0 || sc->frameCount() > hriprox::scenario::kMaxFrames) std::abort();
   });

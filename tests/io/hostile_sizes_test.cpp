@@ -145,15 +145,17 @@ TEST(HostileSizes, TenMillionCharacterLines) {
 TEST(HostileSizes, UrdfNested100000DeepIsRefusedBeforeUrdfdom) {
   const InputError e = errorOf([] { parseUrdf(hriprox::testing::urdfNested(100000), "deep.urdf", quiet()); });
   EXPECT_EQ(e.line(), 2);
-  EXPECT_NE(std::string(e.what()).find("nested at most 256 deep"), std::string::npos) << e.what();
+  EXPECT_NE(std::string(e.what()).find("nested at most 32 deep"), std::string::npos) << e.what();
   // At the limit it is urdfdom's to judge (here: a robot without joints).
-  const InputError ok = errorOf([] { parseUrdf(hriprox::testing::urdfNested(254), "deep.urdf", quiet()); });
+  const InputError ok = errorOf([] { parseUrdf(hriprox::testing::urdfNested(30), "deep.urdf", quiet()); });
   EXPECT_NE(std::string(ok.what()).find("at least one joint"), std::string::npos) << ok.what();
+  const InputError over = errorOf([] { parseUrdf(hriprox::testing::urdfNested(31), "deep.urdf", quiet()); });
+  EXPECT_NE(std::string(over.what()).find("nested at most 32 deep"), std::string::npos) << over.what();
   // Unclosed elements nest as deep as closed ones.
   std::string unclosed = "<robot name='r'>\n";
   for (int i = 0; i < 300000; ++i) unclosed += "<x a='>'>";
   const InputError u = errorOf([&] { parseUrdf(unclosed, "u.urdf", quiet()); });
-  EXPECT_NE(std::string(u.what()).find("nested at most 256 deep"), std::string::npos) << u.what();
+  EXPECT_NE(std::string(u.what()).find("nested at most 32 deep"), std::string::npos) << u.what();
 }
 
 TEST(HostileSizes, UrdfChainOf10000LinksIsRead) {
@@ -263,7 +265,7 @@ TEST_F(HostileCli, EachShapeExitsWithStatus2AndItsMessage) {
   const std::string deep = write("deep.urdf", hriprox::testing::urdfNested(100000));
   std::tie(status, out) = run("model '" + deep + "'");
   EXPECT_EQ(status, 2) << out;
-  EXPECT_NE(out.find("nested at most 256 deep"), std::string::npos) << out;
+  EXPECT_NE(out.find("nested at most 32 deep"), std::string::npos) << out;
 
   const std::string yaml = write("deep.yaml", hriprox::testing::yamlNested("nodes", 100000));
   std::tie(status, out) = run("model '" + yaml + "'");

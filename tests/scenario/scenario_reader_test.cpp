@@ -108,6 +108,45 @@ TEST_F(ScenarioFiles, UrdfRobotTakesPackagesOrNamesTheMissingMesh) {
                                         "    packages: [urdf]\n" + rest)).find("a map of package names"), std::string::npos);
 }
 
+// ScenarioOptions::load_model reads the actors' models in place of loadSkeleton: it is given
+// the resolved path and the actor's packages, its skeleton is the actor's (shared, not copied),
+// and what it throws is reported as the model's error, with the actor and the line.
+TEST_F(ScenarioFiles, ModelLoaderHookReadsTheActorsModels) {
+  const std::string path = write("hook.yaml", scenario("", "") + "    packages: {pk: meshes}\n");
+  std::vector<std::string> asked;
+  std::vector<std::vector<std::pair<std::string, std::string>>> packages;
+  std::vector<std::shared_ptr<const Skeleton>> given;
+  io::ScenarioOptions options;
+  options.load_model = [&](const std::string& model, const io::LoadOptions& lo) {
+    asked.push_back(model);
+    packages.push_back(lo.packages);
+    given.push_back(std::make_shared<const Skeleton>(io::loadSkeleton(model, lo)));
+    return given.back();
+  };
+  const auto sc = io::readScenario(path, options);
+  ASSERT_EQ(asked, (std::vector<std::string>{kModels + "/robots/pa10.yaml", kModels + "/human/gypsy18.yaml"}));
+  EXPECT_TRUE(packages[0].empty());
+  ASSERT_EQ(packages[1].size(), 1u);
+  EXPECT_EQ(packages[1][0].first, "pk");
+  EXPECT_EQ(packages[1][0].second, (dir_ / "meshes").string());
+  EXPECT_EQ(sc->actors[static_cast<std::size_t>(sc->findActor("robot"))].skeleton, given[0]);
+  EXPECT_EQ(sc->actors[static_cast<std::size_t>(sc->findActor("human"))].skeleton, given[1]);
+
+  options.load_model = [](const std::string& model, const io::LoadOptions&) -> std::shared_ptr<const Skeleton> {
+    throw InputError(model, 7, "nodes", "a list");
+  };
+  std::string e;
+  try {
+    io::readScenario(path, options);
+  } catch (const InputError& error) {
+    e = error.what();
+  }
+  EXPECT_NE(e.find("pa10.yaml:7"), std::string::npos) << e;
+  EXPECT_NE(e.find("model of actor 'robot' in " + path + ":6"), std::string::npos) << e;
+  options.load_model = [](const std::string&, const io::LoadOptions&) { return std::shared_ptr<const Skeleton>(); };
+  EXPECT_THROW(io::readScenario(path, options), InputError);
+}
+
 TEST_F(ScenarioFiles, MissingActorNamesFileLineAndTheKnownActors) {
   const std::string path = write("missing.yaml", scenario("", "checks:\n  - robot: robot\n    humans: [operator]\n"));
   const std::string msg = errorOf(path);

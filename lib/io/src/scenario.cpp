@@ -213,7 +213,9 @@ ActorSpec readActor(const Context& cx, const YAML::Node& node, std::size_t index
   readPackages(cx, a, lo);
   std::shared_ptr<const Skeleton> skeleton;
   try {
-    skeleton = std::make_shared<const Skeleton>(loadSkeleton(model, lo));
+    skeleton = cx.options->load_model ? cx.options->load_model(model, lo)
+                                      : std::make_shared<const Skeleton>(loadSkeleton(model, lo));
+    if (!skeleton) throw InputError(model, 0, "", "a model (ScenarioOptions::load_model gave none)");
   } catch (const InputError& e) {
     // Keep the model's own message (file, line) and say which actor asked for it.
     throw InputError(std::string(e.what()) + " (model of actor '" + name + "' in " + cx.source + ":" +
@@ -283,10 +285,11 @@ std::string checkedName(const Scenario& sc, const Fields& f, const YAML::Node& n
 }  // namespace
 
 std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const std::string& source,
-                                                  const std::string& base_dir) {
+                                                  const std::string& base_dir, const ScenarioOptions& options) {
   Context cx;
   cx.source = source;
   cx.base_dir = base_dir;
+  cx.options = &options;
   const YAML::Node root = yaml::load(text, source);
   if (!root || !root.IsMap()) throw InputError(source, 1, "", "a scenario: a YAML mapping with 'actors'");
   Fields top(root, source, "", 1);
@@ -419,13 +422,13 @@ std::shared_ptr<scenario::Scenario> parseScenario(const std::string& text, const
   return sc;
 }
 
-std::shared_ptr<scenario::Scenario> readScenario(const std::string& path) {
+std::shared_ptr<scenario::Scenario> readScenario(const std::string& path, const ScenarioOptions& options) {
   std::ifstream probe(path);
   if (!probe) throw InputError(path, 0, "", "a readable scenario file (YAML)");
   probe.close();
   const std::string text = yaml::readTextFile(path);
   const std::string dir = std::filesystem::path(path).parent_path().string();
-  return parseScenario(text, path, dir);
+  return parseScenario(text, path, dir, options);
 }
 
 }  // namespace hriprox::io

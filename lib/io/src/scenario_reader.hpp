@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "hriprox/io/data_path.hpp"
+#include "hriprox/io/scenario.hpp"
 #include "hriprox/scenario/motion_source.hpp"
 #include "hriprox/scenario/root_path.hpp"
 #include "hriprox/skeleton.hpp"
@@ -26,6 +27,7 @@ struct Context {
   std::string source;
   std::string base_dir;
   double angle = 1.0;  // file angle unit in radians
+  const ScenarioOptions* options = nullptr;  // never null once parseScenario has begun
 
   std::string resolve(const std::string& path) const {
     const std::filesystem::path p(path);
