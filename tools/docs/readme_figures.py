@@ -16,9 +16,9 @@ The result files (paths relative to the repository root):
   docs/results/demo.txt                the comparison ./tools/dev demo prints (out/demo/demo.txt)
   models/spheres/*.yaml                the sphere models hriprox spheres writes
   tests/fuzz/last_run.md               the fuzz runs tools/dev fuzz --report records
-  bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below), through the
-                                       templates docs/templates/NAME.md: each {{KIND:ARG…}} in
-                                       them becomes a figure of a run (see placeholder())
+  bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below)
+Prose is rendered from the templates docs/templates/NAME.md: each {{KIND:ARG…}} in them becomes
+a figure of a benchmark run, of the compare run or of a sphere model (see placeholder()).
 Volumes are in cm³ (the files hold cm³, or m³ where a key ends in _m3), lengths in metres.
 """
 import decimal
@@ -222,6 +222,37 @@ def scaling_exponent(run, backend, what, lo):
     return report.fit(pts)[0]
 
 
+def compare_value(backend, field):
+    """A field of one backend's row of compare_assembly.json ('slack_vs_mesh_m.max': nested)."""
+    rows = [b for b in compare_rows() if b["backend"] == backend]
+    if not rows:
+        raise KeyError(f"no backend '{backend}' in docs/results/compare_assembly.json")
+    value = rows[0]
+    for key in field.split("."):
+        value = value[key]
+    return value
+
+
+def compare_figure(x, unit):
+    """n: a whole count (2380, 12 345); mm, cm: from metres, one decimal; cm3: whole cm³ (38 924)."""
+    if unit == "n" and x < 10000:
+        return fixed(x)  # 2380, as the paper writes its pair counts
+    if unit in ("n", "cm3"):
+        return thousands(x)
+    if unit in ("mm", "cm"):
+        return fixed(x * (1e3 if unit == "mm" else 1e2), 1)
+    raise KeyError(f"unknown unit '{unit}' (n, mm, cm, cm3)")
+
+
+def largest_sphere_excess(model, actor):
+    """The largest excess in mm of a sphere model's robot sets over their meshes
+    (fit.robot.*.mesh_excess) or of its human sets over their capsules (fit.human.*.excess)."""
+    import yaml  # python3-yaml
+    with open(os.path.join(ROOT, "models", "spheres", model + ".yaml")) as f:
+        fit = yaml.safe_load(f)["fit"][actor]
+    return 1e3 * max(v["mesh_excess" if actor == "robot" else "excess"] for v in fit.values())
+
+
 def placeholder(match):
     """{{KIND:ARG…}}, KIND one of
       t:NAME  t2:NAME          median CPU time in µs (AVX-512 run, AVX2 run), 3 digits
@@ -232,8 +263,22 @@ def placeholder(match):
       k:BACKEND:us|pair_tests:LO  k2: …   ScaleScene exponent over actor pairs >= LO, 2 decimals
       file:RUN                 the file name of a run (avx512, avx2, readers)
       le:NAME:US  le2:…        "yes" when the time is at most US µs, else "no"
-      le:A:B:R  ge:A:B:R       "yes" when time(A) / time(B) is at most (at least) R, else "no" """
+      le:A:B:R  ge:A:B:R       "yes" when time(A) / time(B) is at most (at least) R, else "no"
+    and from docs/results/compare_assembly.json and models/spheres/:
+      cmp:BACKEND:FIELD:UNIT   a backend's FIELD (a.b: nested), UNIT n, mm, cm or cm3
+      cmpx:A:B:FIELD[:DIGITS]  FIELD of A / FIELD of B, DIGITS decimals (0)
+      cmpmax:FIELD             the largest FIELD over the backends, whole
+      sph:MODEL:robot|human:DIGITS  the largest excess of a sphere model's sets, mm"""
     kind, *args = match.group(1).split(":")
+    if kind == "cmp":
+        return compare_figure(compare_value(args[0], args[1]), args[2])
+    if kind == "cmpx":
+        ratio = compare_value(args[0], args[2]) / compare_value(args[1], args[2])
+        return fixed(ratio, int(args[3]) if len(args) > 3 else 0)
+    if kind == "cmpmax":
+        return thousands(max(b[args[0]] for b in compare_rows()))
+    if kind == "sph":
+        return fixed(largest_sphere_excess(args[0], args[1]), int(args[2]))
     run = "avx2" if kind.endswith("2") else "avx512"
     kind = kind.rstrip("2")
     if kind == "t":
@@ -265,9 +310,9 @@ def reflow(lines, width=96):
 
     def flush():
         if para:
-            # A figure stays on the line of its unit ("1.08 µs"): joined by a no-break space
-            # while filling, a plain space again after.
-            text = re.sub(r"(\d) (µs|ns|s|m|mm|cm³)\b", "\\1\u00a0\\2", " ".join(para))
+            # A figure stays whole ("29 026") and on the line of its unit ("1.08 µs"): joined
+            # by a no-break space while filling, a plain space again after.
+            text = re.sub(r"(\d) (?=(?:µs|ns|s|m|mm|cm|cm³|\d{3})\b)", "\\1\u00a0", " ".join(para))
             out.extend(l.replace("\u00a0", " ") for l in
                        textwrap.wrap(text, width, break_long_words=False, break_on_hyphens=False))
             para.clear()
