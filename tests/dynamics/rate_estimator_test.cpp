@@ -373,7 +373,7 @@ TEST(RateAccuracy, AdaptiveWindowBeatsFiniteDifferenceOnSlowMotionAtSmallPeriods
   }
 }
 
-// The README's rows of the table above, at the precision it prints, and its "10–20×".
+// The README's rows of the table above, at the precision it prints, and its "11.4–20.5×".
 TEST(RateAccuracy, TheReadmeRows) {
   const double eps = 0.0052;
   struct Row {
@@ -386,6 +386,7 @@ TEST(RateAccuracy, TheReadmeRows) {
                       {"sine 0.5 rad 1.5 Hz", 0.01, eps / 4, 0.242, 0.437, 0.619, 5e-4},
                       {"ramp 2 rad/s", 0.001, eps / 2, 3.64, 2.21, 1.10, 5e-3}};
   const auto all = signals();
+  double least = INFINITY, most = 0.0;  // fd / aw on the slow rows
   for (const Row& row : rows) {
     SCOPED_TRACE(row.signal);
     const auto s = std::find_if(all.begin(), all.end(), [&](const Signal& x) { return std::string(x.name) == row.signal; });
@@ -396,12 +397,15 @@ TEST(RateAccuracy, TheReadmeRows) {
     EXPECT_NEAR(fd, row.fd, row.tol);
     EXPECT_NEAR(aw, row.aw, row.tol);
     EXPECT_NEAR(bf, row.bf, row.bf < 0.01 ? 5e-5 : row.tol);
-    // Slow and steady motion at 10 ms, noise ε/4: finite differences are 10–20× noisier.
+    // Slow and steady motion at 10 ms, noise ε/4: finite differences are 11.4–20.5× noisier.
     if (row.dt == 0.01 && row.fd < 0.2) {
-      EXPECT_GE(fd / aw, 10.0);
-      EXPECT_LE(fd / aw, 21.0);
+      least = std::min(least, fd / aw);
+      most = std::max(most, fd / aw);
     }
   }
+  std::printf("fd / aw on the slow rows: %.4f to %.4f\n", least, most);
+  EXPECT_NEAR(least, 11.4, 0.05);
+  EXPECT_NEAR(most, 20.5, 0.05);
 }
 
 }  // namespace

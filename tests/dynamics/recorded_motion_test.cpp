@@ -88,6 +88,7 @@ TEST(RecordedMotion, TrackerAcceptsEveryFrameWithPlausibleSpeeds) {
   const Recorded& r = recorded();
   std::printf("%-26s %12s %12s %12s\n", "estimator", "mean speed", "max speed", "max radius+");
   std::vector<double> mean_speed;
+  double fastest = 0.0;
   for (const RateEstimator e : {RateEstimator::FiniteDifference, RateEstimator::AdaptiveWindow,
                                 RateEstimator::AdaptiveWindowBestFit}) {
     TrackerOptions o;
@@ -120,7 +121,9 @@ TEST(RecordedMotion, TrackerAcceptsEveryFrameWithPlausibleSpeeds) {
     EXPECT_GT(max_speed, 8.0) << toString(e);
     EXPECT_GE(kDefaultMaxLinkSpeed, 2.2 * max_speed) << toString(e);
     EXPECT_GT(max_speed, 1.0) << toString(e);
+    fastest = std::max(fastest, max_speed);
   }
+  EXPECT_NEAR(fastest, 8.9, 0.05);  // the README's "the fastest bone of the shipped capture, 8.9 m/s"
   // The estimators see the same motion: mean link speeds agree within 10 %.
   EXPECT_NEAR(mean_speed[1], mean_speed[0], 0.1 * mean_speed[0]);
   EXPECT_NEAR(mean_speed[2], mean_speed[0], 0.1 * mean_speed[0]);

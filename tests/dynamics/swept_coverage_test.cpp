@@ -115,6 +115,8 @@ TEST(SweptCoverage, ReadmeFigures) {
     EXPECT_NEAR(c.escapedPercent(), row.escaped_pct, pct_tol);
     EXPECT_NEAR(1e3 * c.excursion_p99, row.p99_mm, 0.05);
     EXPECT_NEAR(1e3 * c.inflation_mean, row.inflation_mm, 0.05);
+    // "the 55 188 (10 ms), 27 576 (20 ms) and 10 998 (50 ms) bone-intervals"
+    EXPECT_EQ(c.intervals, row.every == 1 ? 55188u : row.every == 2 ? 27576u : 10998u);
     // "The worst cases (65–165 mm) are the left hand at 23.95 s, as the boxer falls, and the
     // left upper arm at 9.1 s": eq. 1 at 10 and at 50 ms.
     if (row.v == Variant::Paper && row.every != 2) {

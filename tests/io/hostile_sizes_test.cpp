@@ -92,9 +92,9 @@ TEST(HostileSizes, BvhDeclaringMoreFramesThanItHoldsIsRefusedAtItsFramesLine) {
   EXPECT_EQ(parseBvh(good, "pipe.bvh").frame_count, 5u);
 }
 
-// (Skeleton's name lookups are linear per node, so 10^5 nodes take seconds: 2·10^4 here.)
-TEST(HostileSizes, BvhNested20000DeepIsReadAsAChain) {
-  const std::size_t depth = 20000;
+// Skeleton indexes its names, so a hierarchy 10^5 deep is read in linear time.
+TEST(HostileSizes, BvhNested100000DeepIsReadAsAChain) {
+  const std::size_t depth = 100000;
   const BvhMotion m = bvh(bvhChain(depth, 2));
   ASSERT_EQ(m.skeleton.nodes().size(), depth + 1);  // and the end site
   EXPECT_EQ(m.skeleton.nodes().back().parent, static_cast<int>(depth - 1));
@@ -178,6 +178,7 @@ TEST(HostileSizes, YamlNested100000DeepIsRefusedWithTheLine) {
   const InputError m = errorOf([] { parseModelYaml(hriprox::testing::yamlNested("nodes", 100000), "deep.yaml"); });
   EXPECT_EQ(m.line(), 1);
   EXPECT_NE(std::string(m.what()).find("YAML nested less deeply"), std::string::npos) << m.what();
+  EXPECT_NE(std::string(m.what()).find("stops at 500 levels"), std::string::npos) << m.what();  // yaml-cpp's limit
   const InputError s = errorOf([] { scenarioText(hriprox::testing::yamlNested("actors", 100000)); });
   EXPECT_NE(std::string(s.what()).find("YAML nested less deeply"), std::string::npos) << s.what();
   // A model chain of 10^4 nodes is read.

@@ -143,6 +143,7 @@ TEST(Urdf, PandaCapsulesFittedToTheCollisionMeshes) {
     return volumeOf(Capsule{b.start, b.end, b.surface_radius});
   };
   EXPECT_NEAR(old.bones()[static_cast<std::size_t>(old.findBone("panda_link1"))].surface_radius, 0.1998, 1e-4);
+  EXPECT_NEAR(old.bones()[static_cast<std::size_t>(old.findBone("panda_link5"))].surface_radius, 0.27, 5e-3);
   EXPECT_LT(vol(s, "panda_link1"), 0.2 * vol(old, "panda_link1"));
   EXPECT_LT(vol(s, "panda_link5"), 0.1 * vol(old, "panda_link5"));
   std::printf("Panda: fitted capsules %.0f cm^3, bone-bound %.0f cm^3\n", fitted_total * 1e6, bound_total * 1e6);

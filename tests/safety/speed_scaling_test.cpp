@@ -59,6 +59,7 @@ TEST(SpeedScale, ClosedFormIsTheNumericalRoot) {
     if (s > 0.0 && s < 1.0) ++slowed;
   }
   EXPECT_GT(slowed, 5000);
+  EXPECT_LE(worst, 3e-15);  // the README's "to 3e-15"
   std::printf("closed form vs bisection: worst |s - root| = %.3g over 20000 cases (%d slowed)\n", worst, slowed);
 }
 

@@ -58,6 +58,10 @@ TEST(MissedContacts, AssemblyTask) {
     EXPECT_NEAR(m.min_true_distance, 0.476, 5e-4);
     EXPECT_EQ(m.missed, row.missed) << "first at " << m.first_missed_time << " s";
     EXPECT_NEAR(m.stop_time, row.stop_s, 0.025);
+    if (row.missed > 0) {  // "the worst 21.1 mm inside, first at 56.76 s"
+      EXPECT_NEAR(1e3 * m.worst_missed, 21.1, 0.05);
+      EXPECT_NEAR(m.first_missed_time, 56.76, 0.005);
+    }
   }
   scenario::MissedContactOptions o;
   o.monitor_period = 0.05;

@@ -90,6 +90,8 @@ TEST(ReplayMemory, AMillionFramesStreamInFlatMemory) {
               kWarm, kFrames, growth, kBoundKb, kept_mb, allocations, new_events);
   EXPECT_LE(growth, kBoundKb);
   EXPECT_GT(kept_mb * 1000.0, 50.0 * static_cast<double>(kBoundKb));  // the bound would catch kept frames
+  // The README's "about 200 bytes per frame and monitor" kept by default.
+  EXPECT_NEAR(static_cast<double>(sizeof(FrameRecord) + sizeof(MonitorRecord)), 200.0, 25.0);
   // An event, a stop interval: a few allocations each (and the growth of their lists).
   EXPECT_LE(allocations, static_cast<long>(4 * new_events + 64));
 

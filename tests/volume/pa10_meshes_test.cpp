@@ -8,6 +8,8 @@
 #include <sstream>
 #include <string>
 
+#include <Eigen/Geometry>
+
 #include "hriprox/error.hpp"
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/io/model_yaml.hpp"
@@ -125,6 +127,37 @@ TEST(Pa10Meshes, ShippedBonesAreFittedCapsulesHoldingEveryVertex) {
   // Base…W1 as shipped (rounded ends, radius rounded up): the figure the README states.
   std::printf("Base..W1: fitted %.0f cm^3\n", total * 1e6);
   EXPECT_NEAR(total * 1e6, 59941, 1);
+}
+
+// The README explains the links one capsule fits badly by their meshes' extents (link frame,
+// metres, to the digits it prints): J6 (W1) runs from 0.145 m behind its joint to 0.085 m
+// before it, 0.09 m wide; J1 (S1) is 0.275 x 0.234 m across and 0.177 m high; J5 (E2) fills a
+// third of its 0.16 x 0.12 x 0.28 m box; J2 (S2) is 0.34 m long and 0.15 m wide.
+TEST(Pa10Meshes, ExtentsTheReadmeQuotes) {
+  HRIPROX_DATA_OR_SKIP(derived, "pa10-derived");
+  const auto box = [&](const char* file) {
+    const auto mesh = io::readMesh(derived + "/choreonoid_stl/" + file);
+    Eigen::AlignedBox3d b;
+    for (const Eigen::Vector3d& v : mesh.vertices) b.extend(v);
+    return b;
+  };
+  const Eigen::AlignedBox3d j6 = box("J6.stl");
+  EXPECT_NEAR(j6.min().z(), -0.145, 5e-4);
+  EXPECT_NEAR(j6.max().z(), 0.085, 5e-4);
+  EXPECT_NEAR(j6.sizes().x(), 0.09, 5e-3);
+  const Eigen::AlignedBox3d j1 = box("J1.stl");
+  EXPECT_NEAR(j1.sizes().x(), 0.275, 5e-4);
+  EXPECT_NEAR(j1.sizes().y(), 0.234, 5e-4);
+  EXPECT_NEAR(j1.sizes().z(), 0.177, 1e-3);  // 0.1775
+  const Eigen::AlignedBox3d j5 = box("J5.stl");
+  EXPECT_NEAR(j5.sizes().x(), 0.16, 5e-3);
+  EXPECT_NEAR(j5.sizes().y(), 0.12, 5e-3);
+  EXPECT_NEAR(j5.sizes().z(), 0.28, 5e-3);
+  // Its solid: the union volume the table holds (the mesh's shells overlap).
+  EXPECT_NEAR(readTable(derived + "/..").at("J5").union_cm3 * 1e-6 / j5.volume(), 1.0 / 3.0, 0.02);
+  const Eigen::AlignedBox3d j2 = box("J2.stl");
+  EXPECT_NEAR(j2.sizes().z(), 0.34, 5e-3);
+  EXPECT_NEAR(j2.sizes().x(), 0.15, 5e-3);
 }
 
 TEST(Pa10Meshes, UnreadableFileIsAnInputError) {

@@ -253,6 +253,19 @@ def largest_sphere_excess(model, actor):
     return 1e3 * max(v["mesh_excess" if actor == "robot" else "excess"] for v in fit.values())
 
 
+def reader_exponents(lo):
+    """Each reader family's least-squares exponent of time against N over N >= lo (the readers
+    run), as report.py readers fits it."""
+    out = {}
+    for family in report.READERS:
+        pts = sorted((int(name.split("/")[1]), b["us"]) for name, b in bench("readers").items()
+                     if name.split("/")[0] == family and name.count("/") == 1 and name.split("/")[1].isdigit()
+                     and int(name.split("/")[1]) >= lo)
+        if len(pts) >= 2:
+            out[family] = report.fit(pts)[0]
+    return out
+
+
 def placeholder(match):
     """{{KIND:ARG…}}, KIND one of
       t:NAME  t2:NAME          median CPU time in µs (AVX-512 run, AVX2 run), 3 digits
@@ -268,8 +281,16 @@ def placeholder(match):
       cmp:BACKEND:FIELD:UNIT   a backend's FIELD (a.b: nested), UNIT n, mm, cm or cm3
       cmpx:A:B:FIELD[:DIGITS]  FIELD of A / FIELD of B, DIGITS decimals (0)
       cmpmax:FIELD             the largest FIELD over the backends, whole
-      sph:MODEL:robot|human:DIGITS  the largest excess of a sphere model's sets, mm"""
+      sph:MODEL:robot|human:DIGITS  the largest excess of a sphere model's sets, mm
+    and from the readers run:
+      kr:FAMILY:LO             a reader's exponent over N >= LO, 2 decimals
+      krange:LO[:EXCEPT]       "A to B": the least and largest exponent over the readers (but EXCEPT)"""
     kind, *args = match.group(1).split(":")
+    if kind == "kr":
+        return fixed(reader_exponents(float(args[1]))[args[0]], 2)
+    if kind == "krange":
+        ks = [k for family, k in reader_exponents(float(args[0])).items() if family not in args[1:]]
+        return f"{fixed(min(ks), 2)} to {fixed(max(ks), 2)}"
     if kind == "cmp":
         return compare_figure(compare_value(args[0], args[1]), args[2])
     if kind == "cmpx":

@@ -16,7 +16,7 @@ namespace hriprox::io::urdf_scan {
 // Deepest element nesting accepted. A URDF nests 5 deep (robot, link, collision, geometry,
 // mesh); extensions a few more (robot, gazebo, sensor, imu, angular_velocity, x, noise, mean:
 // 8). TinyXML walks from each node it parses up to the document, so reading costs elements x
-// depth: at 256 the URDF fuzz target ran 6.6 times slower than at 32 on its corpus.
+// depth: at 256 the URDF fuzz target ran 5.8 times slower than at 32 on its corpus.
 inline constexpr std::size_t kMaxDepth = 32;
 
 struct ElementLines {
