@@ -16,6 +16,7 @@ The result files (paths relative to the repository root):
   docs/results/demo.txt                the comparison ./tools/dev demo prints (out/demo/demo.txt)
   models/spheres/*.yaml                the sphere models hriprox spheres writes
   tests/fuzz/last_run.md               the fuzz runs tools/dev fuzz --report records
+  tests/sanitize/last_run.md           the sanitizer runs tools/dev test --sanitize/--tsan record
   bench/results/*.json                 Google Benchmark runs (BENCH_RESULTS below)
 Prose is rendered from the templates docs/templates/NAME.md: each {{KIND:ARG…}} in them becomes
 a figure of a benchmark run, of the compare run or of a sphere model (see placeholder()).
@@ -386,6 +387,22 @@ def fuzz_runs():
     return rows
 
 
+def sanitize_runs():
+    """The sanitizer runs of the suite, from tests/sanitize/last_run.md (tools/dev test
+    --sanitize / --tsan)."""
+    path = os.path.join(ROOT, "tests", "sanitize", "last_run.md")
+    rows = ["| mode | date (UTC) | commit | tests | passed | failed | seconds |", "|---|---|---|---|---|---|---|"]
+    if not os.path.exists(path):
+        return rows
+    with open(path) as f:
+        cells = [[c.strip() for c in re.split(r"(?<!\\)\|", l.strip().strip("|"))] for l in f
+                 if l.startswith("| ") and not l.startswith("| mode ")]
+    for mode, date, commit, args, passed, failed, seconds, _machine in cells:
+        tests = "all" if args == "(all)" else f"`{args}`"  # a '|' stays escaped: \| in the cell
+        rows.append(f"| {mode} | {date} | {commit} | {tests} | {passed} | {failed} | {fixed(float(seconds))} |")
+    return rows
+
+
 PYTHON_CALLS = {  # python_bench.py's labels -> the call as the README writes it
     "clearance, distances only (N = 4096)": "`clearance(robot, Q, details=False)`, N = 4096",
     "clearance, all details (N = 4096)": "`clearance(robot, Q)` (all details), N = 4096",
@@ -437,6 +454,7 @@ BLOCKS = {
     "python_bench": python_bench,
     "sphere_models": sphere_models,
     "fuzz_runs": fuzz_runs,
+    "sanitize_runs": sanitize_runs,
 }
 TEMPLATES = os.path.join(ROOT, "docs", "templates")
 for _t in sorted(os.listdir(TEMPLATES)) if os.path.isdir(TEMPLATES) else []:
