@@ -14,6 +14,7 @@
 #include "hriprox/volume/pa10_links.hpp"
 #include "hriprox/volume/triangle_distance.hpp"
 #include "volume/mesh_builders.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox {
 namespace {
@@ -136,6 +137,7 @@ TEST(FclMeshBackend, BoxAgainstCapsulesMatchesBruteForce) {
 }
 
 TEST(FclMeshBackend, Pa10LinksAgainstCapsulesMatchBruteForce) {
+  HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
   std::mt19937 rng(11);
   DistanceResult r;
   for (const volume::Pa10Link& link : volume::kPa10Links) {
@@ -192,6 +194,7 @@ TEST(FclMeshBackend, MotionTermInflatesTheMesh) {
 }
 
 TEST(FclMeshBackend, MeshPairsMatchBruteForce) {
+  HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
   auto a = std::make_shared<const TriangleMesh>(io::readMesh(kStl + "J6.stl"));
   auto b = std::make_shared<const TriangleMesh>(io::readMesh(kStl + "J7.stl"));
   auto backend = makeBackend("fcl_mesh");
@@ -220,6 +223,7 @@ TEST(FclMeshBackend, MeshPairsMatchBruteForce) {
 // A robot of meshed PA-10 links and a human of capsules: every request type and max_distance
 // give what testing every pair by brute force gives.
 TEST(FclMeshBackend, EveryRequestTypeEqualsAllPairsByBruteForce) {
+  HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
   std::vector<std::string> links;
   std::vector<std::shared_ptr<const TriangleMesh>> meshes;
   for (const volume::Pa10Link& l : volume::kPa10Links) {

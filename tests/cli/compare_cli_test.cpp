@@ -12,6 +12,8 @@
 #include <nlohmann/json.hpp>
 #include <random>
 
+#include "support/data_files.hpp"
+
 namespace hriprox {
 namespace {
 
@@ -35,6 +37,7 @@ CliRun run(const std::string& args) {
 const std::string kScenario = std::string(HRIPROX_SOURCE_DIR) + "/models/scenarios/crossing.yaml";
 
 TEST(CompareCli, CountsAgreementAndWaste) {
+  HRIPROX_DATA_OR_SKIP(meshes, "pa10-derived/choreonoid_stl");
   const auto json = std::filesystem::temp_directory_path() /
                     ("hriprox_compare_" + std::to_string(std::random_device{}()) + ".json");
   const CliRun r = run("compare " + kScenario + " --max-frames 60 --json " + json.string());

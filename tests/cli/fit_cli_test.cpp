@@ -17,6 +17,7 @@
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/io/model_yaml.hpp"
 #include "hriprox/volume/capsule_fit.hpp"
+#include "support/data_files.hpp"
 
 namespace {
 
@@ -86,6 +87,7 @@ void expectHoldsEveryVertex(const nlohmann::json& link) {
 }
 
 TEST_F(FitCli, PandaEveryLinkWithGeometryGetsAFittedCapsule) {
+  HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
   const CommandRun r = run("fit '" + kPanda + "' --package example-robot-data='" + kPandaPackage + "' --out '" +
                            (dir_ / "panda.yaml").string() + "' --json '" + (dir_ / "panda.json").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
@@ -113,6 +115,7 @@ TEST_F(FitCli, PandaEveryLinkWithGeometryGetsAFittedCapsule) {
 }
 
 TEST_F(FitCli, MissingPackageOrMeshIsAnErrorNamingIt) {
+  HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
   CommandRun r = run("fit '" + kPanda + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("package://example-robot-data/robots/panda_description/meshes/collision/link0.stl"), std::string::npos) << r.err;
@@ -137,6 +140,7 @@ TEST_F(FitCli, MissingPackageOrMeshIsAnErrorNamingIt) {
 // The PA-10 model with the Choreonoid meshes: every bone fitted to its part (W2 with the
 // fingers at both ends of their travel), the kinematics kept.
 TEST_F(FitCli, Pa10ModelWithItsMeshes) {
+  HRIPROX_DATA_OR_SKIP(meshes, "pa10-derived/choreonoid_stl");
   const CommandRun r = run("fit '" + kPa10 + "' --meshes '" + kPa10Meshes + "' --out '" + (dir_ / "pa10.yaml").string() +
                            "' --json '" + (dir_ / "pa10.json").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;

@@ -11,6 +11,7 @@
 #include "hriprox/io/mesh.hpp"
 #include "hriprox/io/model_yaml.hpp"
 #include "hriprox/volume/pa10_links.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox::io {
 namespace {
@@ -89,6 +90,7 @@ TEST(BoneMeshes, BadMeshKeyNamesTheLine) {
 
 // The shipped PA-10 names the Choreonoid mesh of each of its eight links.
 TEST(BoneMeshes, Pa10NamesItsLinkMeshes) {
+  HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
   const std::string model = std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml";
   const std::string dir = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl";
   const Skeleton pa10 = readModelYaml(model);

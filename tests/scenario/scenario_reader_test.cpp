@@ -12,6 +12,7 @@
 #include "hriprox/error.hpp"
 #include "hriprox/io/scenario.hpp"
 #include "hriprox/safety_monitor.hpp"
+#include "support/data_files.hpp"
 
 namespace hriprox {
 namespace {
@@ -83,6 +84,7 @@ TEST_F(ScenarioFiles, ShippedScenariosLoad) {
 // file); without it the scenario is refused, naming the mesh and the key, instead of running
 // with capsules thinner than the robot.
 TEST_F(ScenarioFiles, UrdfRobotTakesPackagesOrNamesTheMissingMesh) {
+  HRIPROX_DATA_OR_SKIP(panda_urdf, "urdf/panda.urdf");
   const std::string data = std::string(HRIPROX_SHARED_DATA) + "/urdf";
   fs::create_directory_symlink(data, dir_ / "urdf");
   const std::string rest = "    motion: {waypoints: {start: {panda_joint1: 0}}}\n  - name: human\n    kind: human\n    model: " + kModels +

@@ -98,6 +98,23 @@ void runCompare(const CompareArgs& args) {
   auto static_sc = std::make_shared<scenario::Scenario>(*sc);
   for (scenario::ActorSpec& a : static_sc->actors) a.tracker.radius.model = RadiusModel::Static;
   const std::string mesh_dir = args.meshes.empty() ? defaultMeshDir() : args.meshes;
+  // The meshes the robot models name (`mesh:`), read once per robot actor. Under the default
+  // directory a missing mesh (no ../shared/data, and no Debian package ships the PA-10's)
+  // leaves the comparison without its truth, saying why; under --meshes it is an error.
+  std::vector<std::vector<std::shared_ptr<const volume::TriangleMesh>>> robot_meshes(sc->actors.size());
+  std::string mesh_note;
+  try {
+    for (std::size_t a = 0; a < sc->actors.size(); ++a) {
+      const scenario::ActorSpec& spec = sc->actors[a];
+      if (spec.kind == scenario::ActorKind::Robot && !spec.model_path.empty())
+        robot_meshes[a] = io::loadBoneMeshes(*spec.skeleton, spec.model_path, mesh_dir);
+    }
+  } catch (const InputError& e) {
+    if (!args.meshes.empty()) throw;
+    robot_meshes.assign(sc->actors.size(), {});
+    const std::string absent = missingDefaultMeshes();
+    mesh_note = absent.empty() ? e.what() : absent;
+  }
   std::size_t meshed_links = 0;
   std::string truth_note;
   for (BackendRun& run : runs) {
@@ -108,9 +125,7 @@ void runCompare(const CompareArgs& args) {
     for (scenario::ReplayEngine* e : {run.engine.get(), run.static_engine.get()}) {
       if (run.name == "fcl_mesh") meshed_links = 0;
       for (std::size_t a = 0; a < sc->actors.size(); ++a) {
-        const scenario::ActorSpec& spec = sc->actors[a];
-        if (spec.kind != scenario::ActorKind::Robot || spec.model_path.empty()) continue;
-        const auto meshes = io::loadBoneMeshes(*spec.skeleton, spec.model_path, mesh_dir);
+        const auto& meshes = robot_meshes[a];
         for (std::uint32_t l = 0; l < meshes.size(); ++l)
           if (meshes[l]) {
             e->backend().setLinkMesh(e->backendActor(a), l, meshes[l]);
@@ -122,6 +137,7 @@ void runCompare(const CompareArgs& args) {
   const auto truth_it = std::find_if(runs.begin(), runs.end(), [](const BackendRun& r) { return r.name == "fcl_mesh"; });
   const bool have_truth = truth_it != runs.end() && meshed_links > 0;
   if (truth_it == runs.end()) truth_note = "no comparison with the meshes: fcl_mesh is not among the backends";
+  else if (!mesh_note.empty()) truth_note = "no comparison with the meshes: " + mesh_note;
   else if (meshed_links == 0) truth_note = "no comparison with the meshes: no robot model names a mesh (`mesh:`)";
   // Robot waste per representation (PA-10 meshes); absent meshes leave it unknown.
   try {
@@ -129,6 +145,8 @@ void runCompare(const CompareArgs& args) {
     vo.robot = args.robot.empty() ? defaultRobotModel() : args.robot;
     vo.meshes = args.meshes.empty() ? defaultMeshDir() : args.meshes;
     vo.fits = false;
+    if (args.meshes.empty())
+      if (const std::string why = missingDefaultMeshes(); !why.empty()) throw InputError(why);
     double real = 0, capsules = 0;
     std::map<std::string, double> sets;
     const std::vector<RobotLinkReport> reports = analysePa10(vo);

@@ -108,17 +108,9 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   io::LoadOptions lo;
   lo.quiet = true;
   const Skeleton robot = io::loadSkeleton(robot_path, lo);
-  const auto meshes = io::loadBoneMeshes(robot, robot_path, mesh_dir);
-  std::vector<const volume::TriangleMesh*> ptrs;
-  for (std::size_t l = 0; l < meshes.size(); ++l) {
-    if (!meshes[l])
-      throw InputError(robot_path, 0, "nodes/" + robot.bones()[l].name + "/bone/mesh",
-                       "a mesh for every bone (the robot's spheres are fitted to the meshes)");
-    ptrs.push_back(meshes[l].get());
-  }
-  if (args.robot_spheres < static_cast<int>(ptrs.size()))
+  if (args.robot_spheres < static_cast<int>(robot.bones().size()))
     throw InputError("", 0, "--robot-spheres",
-                     "at least one sphere per robot link (" + std::to_string(ptrs.size()) + "), got " +
+                     "at least one sphere per robot link (" + std::to_string(robot.bones().size()) + "), got " +
                          std::to_string(args.robot_spheres));
   const std::vector<Capsule> robot_caps = restCapsules(robot);
   // Human: split at the lengths of the skeleton replayed (a scenario's human), excess stated
@@ -147,6 +139,15 @@ void runSpheres(const SpheresArgs& args, const std::string& command_line) {
   }
   const std::vector<int> human_k = splitOverCapsules(used, args.human_spheres, "--human-spheres");
   const std::vector<int> robot_k = splitOverCapsules(robot_caps, args.robot_spheres, "--robot-spheres");
+  // The meshes last: every option is checked before the data is read.
+  const auto meshes = io::loadBoneMeshes(robot, robot_path, mesh_dir);
+  std::vector<const volume::TriangleMesh*> ptrs;
+  for (std::size_t l = 0; l < meshes.size(); ++l) {
+    if (!meshes[l])
+      throw InputError(robot_path, 0, "nodes/" + robot.bones()[l].name + "/bone/mesh",
+                       "a mesh for every bone (the robot's spheres are fitted to the meshes)");
+    ptrs.push_back(meshes[l].get());
+  }
 
   const std::vector<volume::MeshSphereSet> sets = volume::splitSpheresOverMeshes(ptrs, args.robot_spheres, cover);
   // As written: coordinates to 1e-9 m, radii rounded up with 1e-9 m more (the centres move by

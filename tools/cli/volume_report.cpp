@@ -17,9 +17,14 @@ namespace hriprox::cli {
 
 std::string defaultRobotModel() { return sourceDir() + "/models/robots/pa10.yaml"; }
 std::string defaultBoneBoundRobotModel() { return sourceDir() + "/models/robots/pa10_bone_bound.yaml"; }
-std::string defaultMeshDir() {
-  const char* const meshes = "pa10-derived/choreonoid_stl";
-  return io::findDataFile(meshes).value_or(meshes);
+namespace {
+constexpr const char* kDefaultMeshes = "pa10-derived/choreonoid_stl";
+}  // namespace
+
+std::string defaultMeshDir() { return io::findDataFile(kDefaultMeshes).value_or(kDefaultMeshes); }
+
+std::string missingDefaultMeshes() {
+  return io::findDataFile(kDefaultMeshes) ? std::string() : io::missingDataMessage(kDefaultMeshes);
 }
 
 std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options) {

@@ -41,6 +41,9 @@ std::vector<RobotLinkReport> analysePa10(const RobotVolumeOptions& options);
 std::string defaultRobotModel();
 std::string defaultBoneBoundRobotModel();
 std::string defaultMeshDir();
+// Why the default mesh directory is absent (io::missingDataMessage: where it was looked for and
+// where it comes from); empty when it is there.
+std::string missingDefaultMeshes();
 
 inline double cm3(double m3) { return m3 * 1e6; }
 
