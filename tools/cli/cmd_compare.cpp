@@ -98,9 +98,9 @@ void runCompare(const CompareArgs& args) {
   auto static_sc = std::make_shared<scenario::Scenario>(*sc);
   for (scenario::ActorSpec& a : static_sc->actors) a.tracker.radius.model = RadiusModel::Static;
   const std::string mesh_dir = args.meshes.empty() ? defaultMeshDir() : args.meshes;
-  // The meshes the robot models name (`mesh:`), read once per robot actor. Under the default
-  // directory a missing mesh (no ../shared/data, and no Debian package ships the PA-10's)
-  // leaves the comparison without its truth, saying why; under --meshes it is an error.
+  // The meshes the robot models name (`mesh:`), read once per robot actor. When the default
+  // directory is absent (no ../shared/data; no Debian package ships the PA-10's) the comparison
+  // goes without its truth, saying why; a mesh that cannot be read otherwise is an error.
   std::vector<std::vector<std::shared_ptr<const volume::TriangleMesh>>> robot_meshes(sc->actors.size());
   std::string mesh_note;
   try {
@@ -109,11 +109,10 @@ void runCompare(const CompareArgs& args) {
       if (spec.kind == scenario::ActorKind::Robot && !spec.model_path.empty())
         robot_meshes[a] = io::loadBoneMeshes(*spec.skeleton, spec.model_path, mesh_dir);
     }
-  } catch (const InputError& e) {
-    if (!args.meshes.empty()) throw;
+  } catch (const InputError&) {
+    mesh_note = args.meshes.empty() ? missingDefaultMeshes() : "";
+    if (mesh_note.empty()) throw;  // the meshes are there (or were named) and one is bad
     robot_meshes.assign(sc->actors.size(), {});
-    const std::string absent = missingDefaultMeshes();
-    mesh_note = absent.empty() ? e.what() : absent;
   }
   std::size_t meshed_links = 0;
   std::string truth_note;
