@@ -287,6 +287,11 @@ TEST_F(HostileCli, EachShapeExitsWithStatus2AndItsMessage) {
 // exits with status 2: here the address space is capped at 97 MiB (the tool starts in less
 // than 40) and the 41 MB file holds 6800 frames of 3003 values, 163 MB as doubles.
 TEST_F(HostileCli, OutOfMemoryIsBadInputNamingTheLimit) {
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
+  // The sanitizers reserve terabytes of shadow address space at start-up: under an
+  // address-space limit the tool cannot even load (tools/dev test --sanitize / --tsan).
+  GTEST_SKIP() << "an address-space limit and a sanitizer's shadow memory exclude each other";
+#endif
   std::string text = bvhChain(1000, 0, 6800);
   std::string row;
   for (int i = 0; i < 3003; ++i) row += i ? " 0" : "0";
