@@ -98,7 +98,12 @@ endforeach()
 # under the monitor than the straight swing (tools/examples/plan_fast_pa10.cpp).
 if(TARGET plan_fast_pa10)
   add_test(NAME plan_fast_pa10_example COMMAND plan_fast_pa10 --iterations 600)
-  set_tests_properties(plan_fast_pa10_example PROPERTIES TIMEOUT 120)
+  # 12 s in a release build; over 120 s under the sanitizers.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize")
+    set_tests_properties(plan_fast_pa10_example PROPERTIES TIMEOUT 1200)
+  else()
+    set_tests_properties(plan_fast_pa10_example PROPERTIES TIMEOUT 120)
+  endif()
 endif()
 
 # Tests that are not GoogleTest executables (scripts, the installed-package consumer).

@@ -12,6 +12,21 @@ set(_env
   HRIPROX_CLI=$<TARGET_FILE:hriprox>
   HRIPROX_PYTHON_REFERENCE=$<TARGET_FILE:hriprox_python_reference>
   PYTHONDONTWRITEBYTECODE=1)
+# Under `tools/dev test --sanitize` the module is instrumented and the interpreter is not: the
+# sanitizer runtimes must be loaded first, and CPython's allocations still held at exit are
+# not the module's leaks.
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+  set(_preload)
+  foreach(_runtime asan ubsan)
+    if(_runtime STREQUAL "asan" OR CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*undefined")
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=lib${_runtime}.so
+                      OUTPUT_VARIABLE _lib OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND _preload ${_lib})
+    endif()
+  endforeach()
+  list(JOIN _preload ":" _preload)
+  list(APPEND _env LD_PRELOAD=${_preload} ASAN_OPTIONS=detect_leaks=0)
+endif()
 file(GLOB _py_tests CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.py)
 foreach(_t ${_py_tests})
   get_filename_component(_name ${_t} NAME_WE)
@@ -27,3 +42,6 @@ add_test(NAME python_install_import
     -DSITE_DIR=${HRIPROX_PYTHON_INSTALL_DIR} -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_import
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_import.cmake)
 set_tests_properties(python_install_import PROPERTIES TIMEOUT 300 LABELS "python;packaging")
+if(_preload)
+  set_tests_properties(python_install_import PROPERTIES ENVIRONMENT "LD_PRELOAD=${_preload};ASAN_OPTIONS=detect_leaks=0")
+endif()
