@@ -42,14 +42,14 @@ void buildMotionModel(const Skeleton& s, std::vector<double>& reach_rot,
     const Node& n = nodes[m];
     if (n.mimic.coordinate >= 0) {
       joint_motions.push_back({static_cast<int>(m), n.mimic.coordinate, n.mimic.multiplier,
-                         n.joint.type == JointType::Prismatic});
+                               n.joint.type == JointType::Prismatic});
       continue;
     }
     const int count = coordinateCount(n.joint.type);
     for (int c = 0; c < count; ++c)
       joint_motions.push_back({static_cast<int>(m), n.first_coordinate + c, 1.0,
-                         n.joint.type == JointType::Prismatic ||
-                             (n.joint.type == JointType::Free && c < 3)});
+                               n.joint.type == JointType::Prismatic ||
+                                   (n.joint.type == JointType::Free && c < 3)});
   }
 }
 

@@ -23,7 +23,6 @@ using Eigen::Isometry3d;
 using Eigen::Vector3d;
 using volume::TriangleMesh;
 
-const std::string kStl = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl/";
 
 Isometry3d randomPose(std::mt19937& rng, double spread) {
   std::normal_distribution<double> n(0.0, 1.0);
@@ -142,7 +141,7 @@ TEST(FclMeshBackend, Pa10LinksAgainstCapsulesMatchBruteForce) {
   DistanceResult r;
   for (const volume::Pa10Link& link : volume::kPa10Links) {
     SCOPED_TRACE(std::string(link.mesh));
-    auto mesh = std::make_shared<const TriangleMesh>(io::readMesh(kStl + std::string(link.mesh)));
+    auto mesh = std::make_shared<const TriangleMesh>(io::readMesh(stl + "/" + std::string(link.mesh)));
     Scene s = oneMeshOneCapsule(mesh);
     for (int k = 0; k < 60; ++k) {
       const Isometry3d pose = randomPose(rng, 0.2);
@@ -195,8 +194,8 @@ TEST(FclMeshBackend, MotionTermInflatesTheMesh) {
 
 TEST(FclMeshBackend, MeshPairsMatchBruteForce) {
   HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
-  auto a = std::make_shared<const TriangleMesh>(io::readMesh(kStl + "J6.stl"));
-  auto b = std::make_shared<const TriangleMesh>(io::readMesh(kStl + "J7.stl"));
+  auto a = std::make_shared<const TriangleMesh>(io::readMesh(stl + "/J6.stl"));
+  auto b = std::make_shared<const TriangleMesh>(io::readMesh(stl + "/J7.stl"));
   auto backend = makeBackend("fcl_mesh");
   const std::vector<std::string> one{"l"};
   const ActorId x = backend->addActor("x", one), y = backend->addActor("y", one);
@@ -228,7 +227,7 @@ TEST(FclMeshBackend, EveryRequestTypeEqualsAllPairsByBruteForce) {
   std::vector<std::shared_ptr<const TriangleMesh>> meshes;
   for (const volume::Pa10Link& l : volume::kPa10Links) {
     links.emplace_back(l.bone);
-    meshes.push_back(std::make_shared<const TriangleMesh>(io::readMesh(kStl + std::string(l.mesh))));
+    meshes.push_back(std::make_shared<const TriangleMesh>(io::readMesh(stl + "/" + std::string(l.mesh))));
   }
   std::vector<std::string> bones;
   for (int i = 0; i < 6; ++i) bones.push_back("b" + std::to_string(i));

@@ -25,10 +25,9 @@ namespace fs = std::filesystem;
 using namespace hriprox;
 
 const std::string kBinary = std::string(HRIPROX_BINARY_DIR) + "/tools/hriprox";
-const std::string kPanda = std::string(HRIPROX_SHARED_DATA) + "/urdf/panda.urdf";
-const std::string kPandaPackage = std::string(HRIPROX_SHARED_DATA) + "/urdf/panda_meshes";
+const std::string kPanda = hriprox::testing::dataPath("urdf/panda.urdf");
+const std::string kPandaPackage = hriprox::testing::dataPath("urdf/panda_meshes");
 const std::string kPa10 = std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml";
-const std::string kPa10Meshes = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl";
 
 struct CommandRun {
   int status = -1;
@@ -88,7 +87,7 @@ void expectHoldsEveryVertex(const nlohmann::json& link) {
 
 TEST_F(FitCli, PandaEveryLinkWithGeometryGetsAFittedCapsule) {
   HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
-  const CommandRun r = run("fit '" + kPanda + "' --package example-robot-data='" + kPandaPackage + "' --out '" +
+  const CommandRun r = run("fit '" + panda + "' --package example-robot-data='" + kPandaPackage + "' --out '" +
                            (dir_ / "panda.yaml").string() + "' --json '" + (dir_ / "panda.json").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   // panda_link8 and panda_hand_tcp are frames without geometry: no bone, named on stderr.
@@ -116,19 +115,19 @@ TEST_F(FitCli, PandaEveryLinkWithGeometryGetsAFittedCapsule) {
 
 TEST_F(FitCli, MissingPackageOrMeshIsAnErrorNamingIt) {
   HRIPROX_DATA_OR_SKIP(panda, "urdf/panda.urdf");
-  CommandRun r = run("fit '" + kPanda + "'");
+  CommandRun r = run("fit '" + panda + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("package://example-robot-data/robots/panda_description/meshes/collision/link0.stl"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("--package"), std::string::npos) << r.err;
   // A package directory without the mesh: the file it looked for is named.
-  r = run("fit '" + kPanda + "' --package example-robot-data='" + dir_.string() + "'");
+  r = run("fit '" + panda + "' --package example-robot-data='" + dir_.string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find((dir_ / "robots/panda_description/meshes/collision/link0.stl").string()), std::string::npos) << r.err;
   // An unreadable mesh.
   const fs::path pkg = dir_ / "pkg" / "robots/panda_description/meshes/collision";
   fs::create_directories(pkg);
   std::ofstream(pkg / "link0.stl") << "not a mesh\n";
-  r = run("fit '" + kPanda + "' --package example-robot-data='" + (dir_ / "pkg").string() + "'");
+  r = run("fit '" + panda + "' --package example-robot-data='" + (dir_ / "pkg").string() + "'");
   EXPECT_EQ(r.status, 2);
   EXPECT_NE(r.err.find("link0.stl"), std::string::npos) << r.err;
   EXPECT_NE(r.err.find("panda_link0"), std::string::npos) << r.err;
@@ -141,7 +140,7 @@ TEST_F(FitCli, MissingPackageOrMeshIsAnErrorNamingIt) {
 // fingers at both ends of their travel), the kinematics kept.
 TEST_F(FitCli, Pa10ModelWithItsMeshes) {
   HRIPROX_DATA_OR_SKIP(meshes, "pa10-derived/choreonoid_stl");
-  const CommandRun r = run("fit '" + kPa10 + "' --meshes '" + kPa10Meshes + "' --out '" + (dir_ / "pa10.yaml").string() +
+  const CommandRun r = run("fit '" + kPa10 + "' --meshes '" + meshes + "' --out '" + (dir_ / "pa10.yaml").string() +
                            "' --json '" + (dir_ / "pa10.json").string() + "'");
   ASSERT_EQ(r.status, 0) << r.err;
   const nlohmann::json j = nlohmann::json::parse(slurp(dir_ / "pa10.json"));

@@ -92,16 +92,15 @@ TEST(BoneMeshes, BadMeshKeyNamesTheLine) {
 TEST(BoneMeshes, Pa10NamesItsLinkMeshes) {
   HRIPROX_DATA_OR_SKIP(stl, "pa10-derived/choreonoid_stl");
   const std::string model = std::string(HRIPROX_SOURCE_DIR) + "/models/robots/pa10.yaml";
-  const std::string dir = std::string(HRIPROX_SHARED_DATA) + "/pa10-derived/choreonoid_stl";
   const Skeleton pa10 = readModelYaml(model);
-  const auto meshes = loadBoneMeshes(pa10, model, dir);
+  const auto meshes = loadBoneMeshes(pa10, model, stl);
   ASSERT_EQ(meshes.size(), volume::kPa10Links.size());
   for (const volume::Pa10Link& l : volume::kPa10Links) {
     const int b = pa10.findBone(l.bone);
     ASSERT_GE(b, 0) << l.bone;
     EXPECT_EQ(pa10.bones()[static_cast<std::size_t>(b)].mesh, l.mesh);
     ASSERT_TRUE(meshes[static_cast<std::size_t>(b)]);
-    EXPECT_EQ(meshes[static_cast<std::size_t>(b)]->triangles.size(), readMesh(dir + "/" + std::string(l.mesh)).triangles.size());
+    EXPECT_EQ(meshes[static_cast<std::size_t>(b)]->triangles.size(), readMesh(stl + "/" + std::string(l.mesh)).triangles.size());
   }
 }
 

@@ -85,7 +85,7 @@ TEST_F(ScenarioFiles, ShippedScenariosLoad) {
 // with capsules thinner than the robot.
 TEST_F(ScenarioFiles, UrdfRobotTakesPackagesOrNamesTheMissingMesh) {
   HRIPROX_DATA_OR_SKIP(panda_urdf, "urdf/panda.urdf");
-  const std::string data = std::string(HRIPROX_SHARED_DATA) + "/urdf";
+  const std::string data = fs::path(panda_urdf).parent_path().string();
   fs::create_directory_symlink(data, dir_ / "urdf");
   const std::string rest = "    motion: {waypoints: {start: {panda_joint1: 0}}}\n  - name: human\n    kind: human\n    model: " + kModels +
                            "/human/gypsy18.yaml\nchecks:\n  - {robot: panda, humans: [human]}\n";

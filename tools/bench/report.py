@@ -137,6 +137,12 @@ READERS = {"BvhJoints": "BVH, a chain of N joints (one frame)",
            "ScenarioWaypoints": "scenario YAML, N waypoints"}
 
 
+def reader_points(m, family):
+    """(N, median µs) of a reader family's benchmarks (FAMILY/N), by N."""
+    return sorted((int(name.split("/")[1]), b["us"]) for name, b in m.items()
+                  if name.split("/")[0] == family and name.count("/") == 1 and name.split("/")[1].isdigit())
+
+
 def readers(path):
     ctx, m = medians(path)
     print(f"<!-- rendered by tools/bench/report.py readers {os.path.basename(path)} -->")
@@ -144,8 +150,7 @@ def readers(path):
     print("| reader | input | N = 10 | N = 10⁴ | exponent k, N = 10…10⁴ | k, N = 10³…10⁴ |")
     print("|---|---|---|---|---|---|")
     for family, what in READERS.items():
-        pts = sorted((int(name.split("/")[1]), b["us"]) for name, b in m.items()
-                     if name.split("/")[0] == family and name.count("/") == 1 and name.split("/")[1].isdigit())
+        pts = reader_points(m, family)
         if len(pts) < 2:
             continue
         k = fit(pts)[0]

@@ -98,6 +98,8 @@ void runCompare(const CompareArgs& args) {
   auto static_sc = std::make_shared<scenario::Scenario>(*sc);
   for (scenario::ActorSpec& a : static_sc->actors) a.tracker.radius.model = RadiusModel::Static;
   const std::string mesh_dir = args.meshes.empty() ? defaultMeshDir() : args.meshes;
+  // Why the default mesh directory is absent ("" when it is there or --meshes names one).
+  const std::string meshes_absent = args.meshes.empty() ? missingDefaultMeshes() : "";
   // The meshes the robot models name (`mesh:`), read once per robot actor. When the default
   // directory is absent (no ../shared/data; no Debian package ships the PA-10's) the comparison
   // goes without its truth, saying why; a mesh that cannot be read otherwise is an error.
@@ -110,9 +112,9 @@ void runCompare(const CompareArgs& args) {
         robot_meshes[a] = io::loadBoneMeshes(*spec.skeleton, spec.model_path, mesh_dir);
     }
   } catch (const InputError&) {
-    mesh_note = args.meshes.empty() ? missingDefaultMeshes() : "";
-    if (mesh_note.empty()) throw;  // the meshes are there (or were named) and one is bad
+    if (meshes_absent.empty()) throw;  // the meshes are there (or were named) and one is bad
     robot_meshes.assign(sc->actors.size(), {});
+    mesh_note = meshes_absent;
   }
   std::size_t meshed_links = 0;
   std::string truth_note;
@@ -142,10 +144,9 @@ void runCompare(const CompareArgs& args) {
   try {
     RobotVolumeOptions vo;
     vo.robot = args.robot.empty() ? defaultRobotModel() : args.robot;
-    vo.meshes = args.meshes.empty() ? defaultMeshDir() : args.meshes;
+    vo.meshes = mesh_dir;
     vo.fits = false;
-    if (args.meshes.empty())
-      if (const std::string why = missingDefaultMeshes(); !why.empty()) throw InputError(why);
+    if (!meshes_absent.empty()) throw InputError(meshes_absent);
     double real = 0, capsules = 0;
     std::map<std::string, double> sets;
     const std::vector<RobotLinkReport> reports = analysePa10(vo);

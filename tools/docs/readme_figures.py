@@ -24,6 +24,7 @@ Volumes are in cm³ (the files hold cm³, or m³ where a key ends in _m3), lengt
 """
 import decimal
 import difflib
+import functools
 import json
 import os
 import re
@@ -37,6 +38,7 @@ END = "<!-- end of rendered block -->"
 TABLE1_LINKS = ["Base", "S1", "S2", "S3", "E1", "E2", "W1"]
 
 
+@functools.lru_cache(maxsize=None)
 def load(name):
     with open(os.path.join(ROOT, "docs", "results", name)) as f:
         return json.load(f)
@@ -248,9 +250,7 @@ def compare_figure(x, unit):
 def largest_sphere_excess(model, actor):
     """The largest excess in mm of a sphere model's robot sets over their meshes
     (fit.robot.*.mesh_excess) or of its human sets over their capsules (fit.human.*.excess)."""
-    import yaml  # python3-yaml
-    with open(os.path.join(ROOT, "models", "spheres", model + ".yaml")) as f:
-        fit = yaml.safe_load(f)["fit"][actor]
+    fit = model_yaml("spheres/" + model + ".yaml")["fit"][actor]
     return 1e3 * max(v["mesh_excess" if actor == "robot" else "excess"] for v in fit.values())
 
 
@@ -259,9 +259,7 @@ def reader_exponents(lo):
     run), as report.py readers fits it."""
     out = {}
     for family in report.READERS:
-        pts = sorted((int(name.split("/")[1]), b["us"]) for name, b in bench("readers").items()
-                     if name.split("/")[0] == family and name.count("/") == 1 and name.split("/")[1].isdigit()
-                     and int(name.split("/")[1]) >= lo)
+        pts = [p for p in report.reader_points(bench("readers"), family) if p[0] >= lo]
         if len(pts) >= 2:
             out[family] = report.fit(pts)[0]
     return out
@@ -355,16 +353,20 @@ def template(name):
     return reflow(re.sub(r"\{\{([a-z0-9_]+(?::[^:}]+)*)\}\}", placeholder, text).split("\n"))
 
 
+@functools.lru_cache(maxsize=None)
+def model_yaml(name):
+    """A file of models/ (its YAML), read once."""
+    import yaml  # python3-yaml
+    with open(os.path.join(ROOT, "models", name)) as f:
+        return yaml.safe_load(f)
+
+
 def sphere_models():
     """The robot's spheres per PA-10 link on its mesh and the set's excess over the mesh, from
     the two sphere models (their `link_spheres` and `fit.robot.*.mesh_excess`)."""
-    import yaml  # python3-yaml
-    def read(name):
-        with open(os.path.join(ROOT, "models", name)) as f:
-            return yaml.safe_load(f)
-    arm = read("robots/pa10.yaml")
+    arm = model_yaml("robots/pa10.yaml")
     mesh = {n["name"]: n["bone"].get("mesh") for n in arm["nodes"] if "bone" in n}
-    models = [read("spheres/martinez_salvador_2380.yaml"), read("spheres/balan_bone_1886.yaml")]
+    models = [model_yaml("spheres/martinez_salvador_2380.yaml"), model_yaml("spheres/balan_bone_1886.yaml")]
     rows = ["| link (mesh) | bullet_2380: spheres | excess | bullet_1886: spheres | excess |", "|---|---|---|---|---|"]
     for link in models[0]["link_spheres"]:
         cells = [f"{link} ({mesh[link]})"]
